@@ -13,6 +13,7 @@ add_library(stresswave_sim
   src/virtual_gauge.cpp
   src/simulation.cpp
   src/run_file.cpp
+  src/run_reader.cpp
   src/l1_error.cpp
   src/shadowgraph.cpp
   src/shadowgraph_png.cpp

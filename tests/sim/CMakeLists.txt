@@ -10,6 +10,7 @@ add_executable(sim_tests
   test_pmma_corner.cpp
   test_exact_riemann.cpp
   test_exact_sedov.cpp
+  test_run_reader.cpp
 )
 target_include_directories(sim_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(sim_tests PRIVATE stresswave_sim stresswave_cli GTest::gtest_main)
