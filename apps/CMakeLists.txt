@@ -13,11 +13,21 @@ add_library(stresswave_cli
   gauge_output_file.cpp
   photo_command.cpp
   calibration_reader.cpp
+  paper_numbers.cpp
+  snapshot_choice.cpp
+  run_scene.cpp
+  synthetic_photograph.cpp
+  front_matching.cpp
+  front_velocity.cpp
+  side_by_side_panel.cpp
+  report_velocities.cpp
+  report_charts.cpp
+  report_html.cpp
 )
 target_include_directories(stresswave_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(stresswave_cli
   PUBLIC stresswave_sim stresswave_gauges stresswave_imaging tomlplusplus::tomlplusplus
-  PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt)
+  PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt GSL::gsl)
 target_compile_definitions(stresswave_cli PRIVATE STRESSWAVE_SOURCE_DIR="${STRESSWAVE_SOURCE_DIR}")
 
 add_executable(stresswave main.cpp)
