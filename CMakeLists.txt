@@ -12,6 +12,13 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+# The solver's pair loops gain from the machine's vector units (FMA, AVX); everything is built
+# from source on the machine that runs it. The whole tree uses the same flags, so that Eigen's
+# fixed-size types agree on their alignment in every library.
+option(STRESSWAVE_NATIVE "compile for this machine's instruction set (-march=native)" ON)
+if(STRESSWAVE_NATIVE)
+  add_compile_options(-march=native)
+endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)

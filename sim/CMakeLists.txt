@@ -1,5 +1,7 @@
 add_library(stresswave_sim
   src/cell_list.cpp
+  src/spatial_order.cpp
+  src/neighbour_cache.cpp
   src/tree.cpp
   src/shape.cpp
   src/initial_conditions.cpp

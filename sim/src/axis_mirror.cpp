@@ -31,17 +31,21 @@ void AxisMirror::reflect(Particles<2>& P) const {
     }
 }
 
-Particles<2>& AxisMirror::mirror(Particles<2>& P) {
+Particles<2>& AxisMirror::mirror(Particles<2>& P, bool choose_ghosts, double skin) {
   const std::size_t n = P.size();
-  const double h_max = *std::max_element(P.h.begin(), P.h.end());
   for (std::size_t i = 0; i < n; ++i) {
     if (!(P.x[i][1] >= 0.0))
       throw std::runtime_error(fmt::format("particle {} is below the mirror (y = {:.3g} m)", i, P.x[i][1]));
     if (rings_) P.m[i] = ring_mass_[i] / (2.0 * std::numbers::pi * radius(P, i));
   }
-  ghost_source_.clear();
-  for (std::size_t i = 0; i < n; ++i)
-    if (P.x[i][1] < 2.0 * h_max) ghost_source_.push_back(i);  // reaches any neighbour's kernel
+  if (choose_ghosts) {
+    // A ghost at (x, -y) is within h_i + h_j of some particle j while y_i < h_i + h_max; with the
+    // skin, it stays so until the next build.
+    const double h_max = *std::max_element(P.h.begin(), P.h.end());
+    ghost_source_.clear();
+    for (std::size_t i = 0; i < n; ++i)
+      if (P.x[i][1] < (1.0 + skin) * (P.h[i] + h_max)) ghost_source_.push_back(i);
+  }
   Particles<2>& M = mirrored_;
   M = P;
   M.resize(n + ghost_source_.size());
@@ -79,6 +83,7 @@ void AxisMirror::take_rates(Particles<2>& P, Continuity continuity) const {
   for (std::size_t i = 0; i < n; ++i) {
     P.dv_dt[i] = mirrored_.dv_dt[i];
     P.max_mu[i] = mirrored_.max_mu[i];
+    P.neighbour_count[i] = mirrored_.neighbour_count[i];
     const double hoop = rings_ ? P.v[i][1] / radius(P, i) : 0.0;  // v_r / r
     P.drho_dt[i] = continuity == Continuity::summation ? 0.0 : mirrored_.drho_dt[i] - P.rho[i] * hoop;
     P.de_dt[i] = mirrored_.de_dt[i] - P.p[i] / P.rho[i] * hoop;

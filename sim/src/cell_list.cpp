@@ -98,9 +98,11 @@ CellGrid<D> build_grid(const std::vector<Vec<D>>& x, const std::vector<double>& 
 
 template <int D>
 NeighbourList cell_list_neighbours(const std::vector<Vec<D>>& x, const std::vector<double>& h,
-                                   const Periodicity<D>& periodic) {
+                                   const Periodicity<D>& periodic, ListKind kind) {
   const std::size_t n = x.size();
+  const bool half = kind == ListKind::half;
   NeighbourList out;
+  out.kind = kind;
   out.offset.assign(n + 1, 0);
   if (n == 0) return out;
   const CellGrid<D> grid = build_grid(x, h, periodic);
@@ -123,7 +125,7 @@ NeighbourList cell_list_neighbours(const std::vector<Vec<D>>& x, const std::vect
       for (int t = 0; t <= threads; ++t) block_begin[t] = n * t / threads;
     }
     std::vector<std::uint32_t>& local = block_index[tid];
-    local.reserve((block_begin[tid + 1] - block_begin[tid]) * 40);
+    local.reserve((block_begin[tid + 1] - block_begin[tid]) * (half ? 20 : 40));
     for (std::size_t i = block_begin[tid]; i < block_begin[tid + 1]; ++i) {
       const double reach = h[i] + h_max_all;
       const auto home = grid.cell_of(x[i]);
@@ -155,7 +157,7 @@ NeighbourList cell_list_neighbours(const std::vector<Vec<D>>& x, const std::vect
         if (grid.start[k + 1] > grid.start[k] && dist2 < limit * limit) {
           for (std::size_t s = grid.start[k]; s < grid.start[k + 1]; ++s) {
             const std::uint32_t j = grid.order[s];
-            if (j == i) continue;
+            if (half ? j <= i : j == i) continue;
             const Vec<D> dx = periodic.wrap(x[i] - x[j]);
             const double support = h[i] + h[j];
             if (dx.squaredNorm() < support * support) local.push_back(j);
@@ -184,11 +186,12 @@ NeighbourList cell_list_neighbours(const std::vector<Vec<D>>& x, const std::vect
 
 template <int D>
 NeighbourList brute_force_neighbours(const std::vector<Vec<D>>& x, const std::vector<double>& h,
-                                     const Periodicity<D>& periodic) {
+                                     const Periodicity<D>& periodic, ListKind kind) {
   NeighbourList out;
+  out.kind = kind;
   out.offset.assign(x.size() + 1, 0);
   for (std::size_t i = 0; i < x.size(); ++i) {
-    for (std::size_t j = 0; j < x.size(); ++j) {
+    for (std::size_t j = kind == ListKind::half ? i + 1 : 0; j < x.size(); ++j) {
       if (j == i) continue;
       const double support = h[i] + h[j];
       if (periodic.wrap(x[i] - x[j]).squaredNorm() < support * support)
@@ -200,10 +203,10 @@ NeighbourList brute_force_neighbours(const std::vector<Vec<D>>& x, const std::ve
 }
 
 #define STRESSWAVE_INSTANTIATE(D)                                                               \
-  template NeighbourList cell_list_neighbours<D>(const std::vector<Vec<D>>&,                    \
-                                                 const std::vector<double>&, const Periodicity<D>&); \
-  template NeighbourList brute_force_neighbours<D>(const std::vector<Vec<D>>&,                  \
-                                                   const std::vector<double>&, const Periodicity<D>&);
+  template NeighbourList cell_list_neighbours<D>(const std::vector<Vec<D>>&, const std::vector<double>&, \
+                                                 const Periodicity<D>&, ListKind);                     \
+  template NeighbourList brute_force_neighbours<D>(const std::vector<Vec<D>>&, const std::vector<double>&, \
+                                                   const Periodicity<D>&, ListKind);
 STRESSWAVE_INSTANTIATE(1)
 STRESSWAVE_INSTANTIATE(2)
 STRESSWAVE_INSTANTIATE(3)

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <numeric>
 #include <cmath>
 #include <optional>
 #include <stdexcept>
@@ -12,8 +13,9 @@
 #include "stresswave/sim/axis_mirror.hpp"
 #include "stresswave/sim/eos_fields.hpp"
 #include "stresswave/sim/initial_conditions.hpp"
-#include "stresswave/sim/neighbour_list.hpp"
+#include "stresswave/sim/neighbour_cache.hpp"
 #include "stresswave/sim/smoothing_length.hpp"
+#include "stresswave/sim/spatial_order.hpp"
 #include "stresswave/sim/sph_rates.hpp"
 #include "stresswave/sim/summation_density.hpp"
 #include "stresswave/sim/time_step.hpp"
@@ -41,7 +43,9 @@ struct Totals {
 template <int D>
 class Solver {
  public:
-  explicit Solver(const Scene& scene) : scene_(scene), P_(make_particles<D>(scene)) {
+  explicit Solver(const Scene& scene)
+      : scene_(scene), P_(make_particles<D>(scene)), neighbours_(scene.sph.neighbour_skin, scene.sph.neighbour_search) {
+    if (P_.size() > 0) reorder(P_, morton_order(P_.x, 2.0 * *std::min_element(P_.h.begin(), P_.h.end())));
     for (int a = 0; a < D; ++a)
       if (a < static_cast<int>(scene.periodic.size()) && scene.periodic[a])
         periodic_.length[a] = scene.domain_upper[a] - scene.domain_lower[a];
@@ -68,26 +72,27 @@ class Solver {
       if (mirror_) return mirror_->mass();
     return P_.m;
   }
+  // The list is rebuilt only when some particle has used up its skin; the mirror chooses its
+  // ghosts at each build, with the same skin, and moves them with their particles in between.
   void find_neighbours() {
+    const bool rebuild = neighbours_.stale(P_.x, P_.h, periodic_);
     if constexpr (D == 2)
-      if (mirror_) sums_ = &mirror_->mirror(P_);
-    neighbours_ = scene_.sph.neighbour_search == NeighbourSearch::tree
-                      ? tree_neighbours<D>(sums_->x, sums_->h, periodic_)
-                      : cell_list_neighbours<D>(sums_->x, sums_->h, periodic_);
-    pair_evaluations_ += static_cast<double>(neighbours_.pairs());
+      if (mirror_) sums_ = &mirror_->mirror(P_, rebuild, neighbours_.skin());
+    if (rebuild) neighbours_.build(sums_->x, sums_->h, P_.size(), periodic_);
   }
   void evaluate_rates() {
     Particles<D>& S = *sums_;
     if (rates_.continuity == Continuity::summation) {
       if constexpr (D == 2) {
-        if (mirror_) mirror_->summation_density(P_, neighbours_);
-        else summation_density(S, neighbours_, periodic_);
+        if (mirror_) mirror_->summation_density(P_, neighbours_.list());
+        else summation_density(S, neighbours_.list(), periodic_);
       } else {
-        summation_density(S, neighbours_, periodic_);
+        summation_density(S, neighbours_.list(), periodic_);
       }
     }
     update_pressure_and_sound_speed(S, scene_.materials);
-    compute_rates(S, neighbours_, rates_, periodic_);
+    compute_rates(S, neighbours_.list(), rates_, periodic_);
+    pair_evaluations_ += std::accumulate(S.neighbour_count.begin(), S.neighbour_count.begin() + static_cast<std::ptrdiff_t>(P_.size()), 0.0);
     if constexpr (D == 2) {
       if (mirror_) {
         mirror_->take_pressure(P_);
@@ -137,7 +142,7 @@ class Solver {
     e_half_ = P_.e;
     rho_half_ = P_.rho;
     predict(0.5 * dt);
-    if (scene_.sph.smoothing == Smoothing::eq7) update_smoothing_length(P_, neighbours_);
+    if (scene_.sph.smoothing == Smoothing::eq7) update_smoothing_length(P_);
     if (scene_.sph.smoothing == Smoothing::density) update_smoothing_length_from_density(P_, scene_.sph.h_factor);
     find_neighbours();
     evaluate_rates();
@@ -195,7 +200,7 @@ class Solver {
   Particles<D> P_;
   Periodicity<D> periodic_;
   RateSettings rates_;
-  NeighbourList neighbours_;
+  NeighbourCache<D> neighbours_;
   std::vector<Vec<D>> v_half_;  // the half-step state while the predicted one is evaluated
   std::vector<double> e_half_, rho_half_;
   double pair_evaluations_ = 0.0;
@@ -221,8 +226,8 @@ RunResult Solver<D>::run(RunObserver& observer) {
   std::size_t next_output = 0;
 
   find_neighbours();
-  for (std::size_t i = 0; i < P_.size(); ++i) P_.n_initial[i] = static_cast<int>(neighbours_.count(i));
   evaluate_rates();
+  P_.n_initial = P_.neighbour_count;
   const Totals<D> initial = totals();
   double t = 0.0;
   long steps = 0;
@@ -279,6 +284,7 @@ RunResult Solver<D>::run(RunObserver& observer) {
   result.particle_steps_per_s = result.wall_s > 0 ? particle_steps / result.wall_s : 0.0;
   result.neighbours_mean = pair_evaluations_ / (static_cast<double>(P_.size()) * static_cast<double>(steps + 1));
   result.pair_evaluations_per_s = result.wall_s > 0 ? pair_evaluations_ / result.wall_s : 0.0;
+  result.neighbour_builds = neighbours_.builds();
   return result;
 }
 

@@ -6,12 +6,12 @@
 namespace stresswave::sim {
 
 template <int D>
-void update_smoothing_length(Particles<D>& P, const NeighbourList& nl) {
+void update_smoothing_length(Particles<D>& P) {
   const std::size_t n = P.size();
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     if (P.fixed[i]) continue;
-    const double count = std::max<double>(1.0, static_cast<double>(nl.count(i)));
+    const double count = std::max<double>(1.0, static_cast<double>(P.neighbour_count[i]));
     const double ratio = static_cast<double>(P.n_initial[i]) / count;
     P.h[i] = 0.5 * P.h[i] * (1.0 + std::pow(ratio, 1.0 / D));  // Eq. 7
   }
@@ -28,8 +28,8 @@ void update_smoothing_length_from_density(Particles<D>& P, double h_factor) {
 template void update_smoothing_length_from_density<1>(Particles<1>&, double);
 template void update_smoothing_length_from_density<2>(Particles<2>&, double);
 template void update_smoothing_length_from_density<3>(Particles<3>&, double);
-template void update_smoothing_length<1>(Particles<1>&, const NeighbourList&);
-template void update_smoothing_length<2>(Particles<2>&, const NeighbourList&);
-template void update_smoothing_length<3>(Particles<3>&, const NeighbourList&);
+template void update_smoothing_length<1>(Particles<1>&);
+template void update_smoothing_length<2>(Particles<2>&);
+template void update_smoothing_length<3>(Particles<3>&);
 
 }  // namespace stresswave::sim

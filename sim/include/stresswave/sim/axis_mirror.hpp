@@ -35,8 +35,9 @@ class AxisMirror {
   // Particles that crossed the axis in a drift, reflected back across it.
   void reflect(Particles<2>& particles) const;
   // mu_i = M_i / (2 pi y_i), then the particles with their mirror ghosts appended: the set the
-  // neighbour search and the SPH sums run on.
-  Particles<2>& mirror(Particles<2>& particles);
+  // neighbour search and the SPH sums run on. The ghosts' particles are chosen anew when
+  // choose_ghosts (at a neighbour-list build with that skin), else kept.
+  Particles<2>& mirror(Particles<2>& particles, bool choose_ghosts, double skin);
   // Density by summation on the mirrored set with the planar masses, rho_i = sum_j mu_j W_ij,
   // given to the particles and their ghosts. (The ring-mass form sum_j M_j W_ij / (2 pi y_i)
   // overestimates rho by up to 2.7x in the first rows off the axis, where |y_j| of the ghosts

@@ -3,6 +3,7 @@
 //   w(S) = 2/3 - S^2 + S^3/2 (0 <= S < 1),  (2 - S)^3 / 6 (1 <= S < 2),  0 (S >= 2),
 // normalised so that its integral over R^D is 1: sigma_1 = 1, sigma_2 = 15/(7 pi) (the paper's
 // two-dimensional constant), sigma_3 = 3/(2 pi). Support radius 2h.
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -21,22 +22,20 @@ struct CubicSpline {
     else return h * h * h;
   }
 
-  // W(r, h)
+  // W(r, h). Eq. 6 written with truncated powers, w(S) = [(2 - S)+^3 - 4 (1 - S)+^3] / 6 with
+  // (a)+ = max(a, 0): the same polynomial pieces, without a branch on S, which a neighbour loop
+  // would mispredict every other pair.
   static double value(double r, double h) {
-    const double s = r / h;
-    double w = 0.0;
-    if (s < 1.0) w = 2.0 / 3.0 - s * s + 0.5 * s * s * s;
-    else if (s < 2.0) w = (2.0 - s) * (2.0 - s) * (2.0 - s) / 6.0;
-    return sigma / h_power(h) * w;
+    const double inv_h = 1.0 / h, s = r * inv_h;
+    const double a = std::max(2.0 - s, 0.0), b = std::max(1.0 - s, 0.0);
+    return sigma * h_power(inv_h) * (a * a * a - 4.0 * b * b * b) * (1.0 / 6.0);
   }
 
-  // dW/dr (r, h); the gradient is dW/dr * (x_i - x_j) / r.
+  // dW/dr (r, h); the gradient is dW/dr * (x_i - x_j) / r. dw/dS = -[(2 - S)+^2 - 4 (1 - S)+^2] / 2.
   static double derivative(double r, double h) {
-    const double s = r / h;
-    double dw = 0.0;
-    if (s < 1.0) dw = -2.0 * s + 1.5 * s * s;
-    else if (s < 2.0) dw = -0.5 * (2.0 - s) * (2.0 - s);
-    return sigma / (h_power(h) * h) * dw;
+    const double inv_h = 1.0 / h, s = r * inv_h;
+    const double a = std::max(2.0 - s, 0.0), b = std::max(1.0 - s, 0.0);
+    return sigma * h_power(inv_h) * inv_h * (-0.5) * (a * a - 4.0 * b * b);
   }
 };
 

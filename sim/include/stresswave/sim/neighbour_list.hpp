@@ -1,7 +1,8 @@
 #pragma once
 // Neighbour lists: for each particle i, every j != i with |x_i - x_j| < h_i + h_j (the support
-// of the pair kernel W(r, (h_i + h_j) / 2)). Stored compressed: the neighbours of i are
-// index[offset[i] .. offset[i + 1]). Two builders find them, a cell list and the hierarchical
+// of the pair kernel W(r, (h_i + h_j) / 2)), or in a half list only those with j > i, so that the
+// pair loops evaluate each pair once and give both particles their share. Stored compressed:
+// the neighbours of i are index[offset[i] .. offset[i + 1]). Two builders find them, a cell list and the hierarchical
 // tree of the paper (Hernquist and Katz 1989); both prune by the largest h in a cell or node,
 // so that a few particles with a large h (expanding gas) cost only their own searches.
 #include <cstddef>
@@ -12,36 +13,47 @@
 
 namespace stresswave::sim {
 
+enum class ListKind { full, half };
+
 struct NeighbourList {
+  ListKind kind = ListKind::full;
   std::vector<std::size_t> offset;  // size N + 1
   std::vector<std::uint32_t> index;
 
   std::size_t count(std::size_t i) const { return offset[i + 1] - offset[i]; }
-  std::size_t pairs() const { return index.size(); }  // each pair appears twice
 };
 
 // Per-axis periodicity of the domain: a particle near one face sees those near the other.
 template <int D>
 struct Periodicity {
   Vec<D> length = Vec<D>::Zero();  // zero on axes that are not periodic
+  // The nearest image of a separation of two particles inside the domain (|dx| < length).
   Vec<D> wrap(Vec<D> dx) const {
     for (int k = 0; k < D; ++k)
-      if (length[k] > 0.0) dx[k] -= length[k] * std::round(dx[k] / length[k]);
+      if (length[k] > 0.0) {
+        if (dx[k] > 0.5 * length[k]) dx[k] -= length[k];
+        else if (dx[k] < -0.5 * length[k]) dx[k] += length[k];
+      }
     return dx;
+  }
+  // The same for one component, without a branch (for vectorised pair loops); exact where the
+  // axis is not periodic (length 0).
+  static double wrap_component(double d, double length) {
+    return d - length * (static_cast<double>(d > 0.5 * length) - static_cast<double>(d < -0.5 * length));
   }
 };
 
 template <int D>
 NeighbourList cell_list_neighbours(const std::vector<Vec<D>>& x, const std::vector<double>& h,
-                                   const Periodicity<D>& periodic = {});
+                                   const Periodicity<D>& periodic = {}, ListKind kind = ListKind::full);
 
 template <int D>
 NeighbourList tree_neighbours(const std::vector<Vec<D>>& x, const std::vector<double>& h,
-                              const Periodicity<D>& periodic = {});
+                              const Periodicity<D>& periodic = {}, ListKind kind = ListKind::full);
 
 // O(N^2) reference for tests.
 template <int D>
 NeighbourList brute_force_neighbours(const std::vector<Vec<D>>& x, const std::vector<double>& h,
-                                     const Periodicity<D>& periodic = {});
+                                     const Periodicity<D>& periodic = {}, ListKind kind = ListKind::full);
 
 }  // namespace stresswave::sim

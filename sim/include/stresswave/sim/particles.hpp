@@ -22,6 +22,7 @@ struct Particles {
   std::vector<Vec<D>> dv_dt;
   std::vector<double> drho_dt, de_dt;
   std::vector<double> max_mu;   // largest |mu_ij| of the artificial viscosity, for the time step
+  std::vector<int> neighbour_count;  // neighbours within the kernel's support (Eq. 7's N)
 
   std::size_t size() const { return x.size(); }
 
@@ -33,6 +34,7 @@ struct Particles {
     material.resize(n, 0);
     fixed.resize(n, 0);
     n_initial.resize(n, 0);
+    neighbour_count.resize(n, 0);
   }
 };
 

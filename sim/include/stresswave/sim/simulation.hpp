@@ -54,7 +54,8 @@ struct RunResult {
   std::map<std::string, std::size_t> particles_by_material;
   double particle_steps_per_s = 0.0;
   double neighbours_mean = 0.0;
-  double pair_evaluations_per_s = 0.0;
+  double pair_evaluations_per_s = 0.0;  // pairs within the kernel's support, per rate evaluation
+  long neighbour_builds = 0;
   double mass_error = 0.0, momentum_error = 0.0, energy_error = 0.0;
   std::vector<GaugeTrace> gauges;
 };

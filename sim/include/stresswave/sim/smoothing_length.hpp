@@ -2,13 +2,13 @@
 // The paper's Eq. 7, h^{n+1} = h^n / 2 [1 + (N_s / N^n)^{1/2}], generalised to D dimensions
 // with the exponent 1/D, so that h follows the local particle spacing and keeps about N_s
 // neighbours. A particle with no neighbours doubles its h (the limit N -> 0 taken at N = 1).
-#include "stresswave/sim/neighbour_list.hpp"
+// N^n is the count within the kernel's support that the last rate evaluation found.
 #include "stresswave/sim/particles.hpp"
 
 namespace stresswave::sim {
 
 template <int D>
-void update_smoothing_length(Particles<D>& particles, const NeighbourList& neighbours);
+void update_smoothing_length(Particles<D>& particles);
 
 // The usual alternative to Eq. 7: h follows the particle's own volume, h = h_factor (m/rho)^(1/D).
 // Smooth where Eq. 7 steps (its neighbour count is an integer), which matters most in 1D.

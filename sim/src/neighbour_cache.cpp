@@ -1,0 +1,35 @@
+#include "stresswave/sim/neighbour_cache.hpp"
+
+namespace stresswave::sim {
+
+template <int D>
+bool NeighbourCache<D>::stale(const std::vector<Vec<D>>& x, const std::vector<double>& h,
+                              const Periodicity<D>& periodic) const {
+  if (builds_ == 0 || skin_ <= 0.0) return true;
+  const std::size_t n = x_built_.size();
+  int used_up = 0;
+#pragma omp parallel for reduction(max : used_up) schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    const double moved = periodic.wrap(x[i] - x_built_[i]).norm() + std::max(h[i] - h_built_[i], 0.0);
+    if (moved > skin_ * h_built_[i]) used_up = 1;
+  }
+  return used_up != 0;
+}
+
+template <int D>
+void NeighbourCache<D>::build(const std::vector<Vec<D>>& x, const std::vector<double>& h, std::size_t n_tracked,
+                              const Periodicity<D>& periodic) {
+  widened_.resize(h.size());
+  for (std::size_t i = 0; i < h.size(); ++i) widened_[i] = (1.0 + skin_) * h[i];
+  list_ = search_ == NeighbourSearch::tree ? tree_neighbours<D>(x, widened_, periodic, ListKind::half)
+                                           : cell_list_neighbours<D>(x, widened_, periodic, ListKind::half);
+  x_built_.assign(x.begin(), x.begin() + static_cast<std::ptrdiff_t>(n_tracked));
+  h_built_.assign(h.begin(), h.begin() + static_cast<std::ptrdiff_t>(n_tracked));
+  ++builds_;
+}
+
+template class NeighbourCache<1>;
+template class NeighbourCache<2>;
+template class NeighbourCache<3>;
+
+}  // namespace stresswave::sim
