@@ -29,8 +29,12 @@ void rates(Particles<D>& P, const NeighbourList& nl, double alpha, double beta,
   using Kernel = CubicSpline<D>;
   constexpr int DE = D, DRHO = D + 1, MU = D + 2, COUNT = D + 3, FIELDS = D + 4;  // a scatter row
   const std::size_t n = P.size();
-  thread_local PairScatter scatter;
-  thread_local std::vector<double> inv_rho, weight;
+  // Work arrays kept between calls; bound to references here because inside the parallel
+  // region a thread_local name would mean each worker's own (empty) copy.
+  thread_local PairScatter scatter_kept;
+  thread_local std::vector<double> inv_rho_kept, weight_kept;
+  PairScatter& scatter = scatter_kept;
+  std::vector<double>&inv_rho = inv_rho_kept, &weight = weight_kept;
   scatter.prepare(n, FIELDS);
   inv_rho.resize(n);
   weight.resize(n);

@@ -16,8 +16,12 @@ void summation_density(Particles<D>& P, const NeighbourList& nl, const Periodici
   if (nl.kind != ListKind::half) throw std::logic_error("summation_density needs a half neighbour list");
   using Kernel = CubicSpline<D>;
   const std::size_t n = P.size();
-  thread_local PairScatter scatter;
-  thread_local std::vector<double> own;
+  // Work arrays kept between calls; bound to references here because inside the parallel
+  // region a thread_local name would mean each worker's own (empty) copy.
+  thread_local PairScatter scatter_kept;
+  thread_local std::vector<double> own_kept;
+  PairScatter& scatter = scatter_kept;
+  std::vector<double>& own = own_kept;
   scatter.prepare(n, 1);
   own.resize(n);
   const double* x = P.x.data()->data();
