@@ -31,7 +31,8 @@ std::string run_script(const std::string& script, const std::vector<std::string>
 }  // namespace
 
 void draw_xt_diagram(const fs::path& out, const nlohmann::json& photos, const nlohmann::json& snapshots,
-                     const nlohmann::json& summary, const nlohmann::json& arrivals, const PaperNumbers& paper) {
+                     const nlohmann::json& summary, const nlohmann::json& arrivals, const PaperNumbers& paper,
+                     const nlohmann::json& velocities) {
   nlohmann::json data;
   data["photos"] = nlohmann::json::array();
   for (const auto& p : photos)
@@ -60,6 +61,10 @@ void draw_xt_diagram(const fs::path& out, const nlohmann::json& photos, const nl
       data["lines"].push_back({{"label", "measured mean velocity (gauges)"}, {"velocity_m_s", arrivals["velocity_m_s"]}});
   }
   data["paper"] = {{"time_s", paper.arrival_time_s.value}, {"distance_m", paper.arrival_distance_m.value}};
+  data["fits"] = nlohmann::json::array();
+  for (const auto& v : velocities)
+    if (v.value("fit", "") == "through_origin")
+      data["fits"].push_back({{"source", v["source"]}, {"velocity_m_s", v["velocity_m_s"]}, {"images", v["points"]}});
   write_file_atomically((out / "xt_data.json").string(), data.dump(1) + "\n");
   run_script("plot_xt.py", {(out / "xt_data.json").string(), (out / "xt_diagram").string()});
 }

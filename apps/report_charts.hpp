@@ -16,9 +16,11 @@ namespace stresswave::cli {
 
 // x-t data from the report's pieces: photos (compare_photograph entries), snapshots
 // (simulation_fronts_by_snapshot), the run's summary.json, arrivals.json (may be null) and
-// the paper. Writes out/xt_data.json and out/xt_diagram.{png,svg}.
+// the paper, and the velocity table's fits through the origin (velocity_table). Writes
+// out/xt_data.json and out/xt_diagram.{png,svg}.
 void draw_xt_diagram(const std::filesystem::path& out, const nlohmann::json& photos, const nlohmann::json& snapshots,
-                     const nlohmann::json& summary, const nlohmann::json& arrivals, const PaperNumbers& paper);
+                     const nlohmann::json& summary, const nlohmann::json& arrivals, const PaperNumbers& paper,
+                     const nlohmann::json& velocities);
 
 // out/gauge_traces.{png,svg} from the gauge run in `gauge_dir`.
 void draw_gauge_traces(const std::filesystem::path& out, const std::filesystem::path& gauge_dir);

@@ -48,12 +48,17 @@ std::vector<RadiusTime> followed_wave(const nlohmann::json& entries, const char*
 }
 
 void add_fits(nlohmann::json& rows, const std::string& source, const std::vector<RadiusTime>& points) {
-  if (const auto fit = fit_through_origin(points))
+  if (const auto fit = fit_through_origin(points)) {
     rows.push_back(row(source, "fit r = v t of the first incident wave (fired at t = 0)", nullptr, nullptr,
                        fit->velocity_m_s, optional_number(fit->uncertainty_m_s), fit->points));
-  if (const auto fit = fit_free_line(points))
+    rows.back()["fit"] = "through_origin";
+  }
+  if (const auto fit = fit_free_line(points)) {
     rows.push_back(row(source, fmt::format("fit r = r0 + v t of the first incident wave (r0 = {:.1f} mm)", *fit->intercept_m * 1e3),
                        nullptr, nullptr, fit->velocity_m_s, optional_number(fit->uncertainty_m_s), fit->points));
+    rows.back()["fit"] = "free";
+    rows.back()["intercept_m"] = *fit->intercept_m;
+  }
   if (points.empty())
     rows.push_back(row(source, "no image with an incident front", nullptr, nullptr, nullptr, nullptr, 0));
 }

@@ -10,7 +10,8 @@
 namespace stresswave::cli {
 
 // Rows [{"source", "method", "arrival_s", "distance_m", "velocity_m_s", "uncertainty_m_s",
-// "points"}], nulls where a row has no such number. `arrivals` may be null (no gauges given);
+// "points"}], nulls where a row has no such number; fit rows add "fit" ("through_origin" or
+// "free", with "intercept_m"). `arrivals` may be null (no gauges given);
 // `photos` are compare_photograph entries, `snapshots` simulation_fronts_by_snapshot's.
 nlohmann::json velocity_table(const nlohmann::json& arrivals, const nlohmann::json& summary, const nlohmann::json& photos,
                               const nlohmann::json& snapshots, const PaperNumbers& paper);

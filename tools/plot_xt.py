@@ -1,8 +1,8 @@
 #!/usr/bin/python3
 """The report's x-t diagram: distance of the incident fronts from the charge against time, from
-the photographs (circles fitted to their fronts), the simulation (fronts on its shadowgraphs,
-and its virtual gauges) and the experiment's gauges, with lines r = v t for the paper's c0, the
-longitudinal speed and the measured mean velocity. Usage: plot_xt.py DATA.json OUT_STEM
+the photographs, the simulation (fronts on its shadowgraphs, and its virtual gauges) and the
+experiment's gauges, with lines r = v t for the paper's c0, the longitudinal speed, the
+measured mean velocity and the report's fits of the first incident wave. Usage: plot_xt.py DATA.json OUT_STEM
 (writes OUT_STEM.png and OUT_STEM.svg). DATA.json is written by `stresswave report`."""
 import json
 import os
@@ -61,6 +61,11 @@ def main(data_path, stem):
     for g in d["gauges"]:
         ax.errorbar(g["arrival_s"] * 1e6, g["distance_m"] * 1e3, xerr=g["uncertainty_s"] * 1e6,
                     fmt="D", color="tab:blue", ms=7, capsize=3, label=f"experiment gauge {g['name']}")
+    colours = {"photographs": "tab:orange", "simulation (fronts)": "tab:purple"}
+    for fit in d["fits"]:
+        v = fit["velocity_m_s"]
+        ax.plot([0, t_max], [0, v * t_max * 1e-3], color=colours.get(fit["source"], "tab:green"), lw=1,
+                label=f"fit r = v t, {fit['source']} ({fit['images']} images): {v:.0f} m/s")
     p = d["paper"]
     ax.plot(p["time_s"] * 1e6, p["distance_m"] * 1e3, "*", color="k", ms=12,
             label="the paper: first arrival at the free surface")
