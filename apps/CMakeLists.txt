@@ -6,6 +6,7 @@ add_library(stresswave_cli
   scene_reader.cpp
   shadowgraph_reader.cpp
   shadowgraph_output.cpp
+  shadowgraph_calibration.cpp
   sim_command.cpp
   trace_command.cpp
   gauge_command.cpp

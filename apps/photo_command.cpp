@@ -16,8 +16,6 @@
 #include "calibration_reader.hpp"
 #include "commands.hpp"
 #include "output_file.hpp"
-#include "stresswave/imaging/conditioning.hpp"
-#include "stresswave/imaging/front_detector.hpp"
 #include "stresswave/imaging/image_io.hpp"
 #include "stresswave/imaging/overlay.hpp"
 #include "toml_reader.hpp"
@@ -53,23 +51,18 @@ nlohmann::json fronts_json(const std::string& image_path, const PhotoSetup& setu
 int run_photo(const std::string& image_path, const std::string& calibration_path, const std::string& out_dir) {
   const cv::Mat grey = imaging::load_grey_image(image_path);
   const PhotoSetup setup = read_photo_setup(calibration_path);
-  const imaging::Calibration cal = make_calibration(setup, grey.size());
-  cv::Mat background;
-  if (setup.background) {
-    background = imaging::load_grey_image(*setup.background);
-    if (background.size() != grey.size())
-      throw InputError(fmt::format("{}: photo.background: {} is {} x {} px, the photograph {} x {} px; allowed: the same size",
-                                   setup.file, *setup.background, background.cols, background.rows, grey.cols, grey.rows));
-  }
-  const double band_px = setup.detector.band_width_mm ? *setup.detector.band_width_mm / cal.mm_per_pixel() : 4.0;
-  const cv::Mat conditioned = imaging::condition_photograph(grey, background, {band_px});
-  const imaging::Detection detection = imaging::detect_fronts(conditioned, cal, setup.specimen, setup.detector);
+  const imaging::Calibration cal = make_calibration(setup, grey);
+  const imaging::Detection detection = measure_photo_fronts(grey, cal, setup);
 
   const fs::path dir(out_dir);
   fs::create_directories(dir);
   write_file_atomically((dir / "fronts.json").string(), fronts_json(image_path, setup, cal, detection).dump(1) + "\n");
   std::vector<uchar> png;
-  if (!cv::imencode(".png", imaging::draw_overlay(grey, cal, setup.specimen, detection.fronts), png))
+  // Drawn on the picture alone: a caption strip or banner outside it holds no fronts.
+  const cv::Rect picture = setup.picture_px.value_or(cv::Rect({0, 0}, grey.size()));
+  if (!cv::imencode(".png", imaging::draw_overlay(grey(picture).clone(), cal.cropped(picture), setup.specimen,
+                                                  detection.fronts),
+                    png))
     throw std::runtime_error("the overlay could not be encoded as PNG");
   write_file_atomically((dir / "overlay.png").string(), std::string(png.begin(), png.end()));
 

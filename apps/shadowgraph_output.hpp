@@ -2,6 +2,9 @@
 // Synthetic shadowgraphs of one snapshot, as the scene's [shadowgraph] table asks: each product
 // rendered and written twice, as an annotated PNG (scale bar, time, title)
 //   DIR/shadowgraph_<product>_<time in us, 030.0us>.png
+// with its photo calibration beside it (shadowgraph_calibration.hpp), so that `stresswave photo`
+// measures it like a photograph,
+//   DIR/shadowgraph_<product>_<time in us, 030.0us>.toml
 // and as the float array in run.h5
 //   /shadowgraph/<product>_<snapshot index, 00001>   (attributes time, pixel_size)
 // density: kg/m3 (0 where no particle covers the pixel); laplacian: Brookshaw lap(rho), kg/m5

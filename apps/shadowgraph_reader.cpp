@@ -122,6 +122,7 @@ std::optional<ShadowgraphRequest> read_shadowgraph(TomlReader& top, const toml::
     top.fail("shadowgraph", fmt::format("shadowgraphs need scene.dimension = 2; this scene has {}", scene.dimension));
 
   ShadowgraphRequest out;
+  out.scene = scene;
   sim::ShadowgraphSettings& s = out.settings;
   s.geometry = scene.geometry;
   const auto lower = t.numbers("lower", 2), upper = t.numbers("upper", 2);

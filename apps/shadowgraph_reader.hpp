@@ -46,6 +46,8 @@ struct ShadowgraphRequest {
   sim::ShadowgraphSettings settings;
   std::vector<double> times;                   // snapshot times, exactly as the simulation emits them
   std::vector<ShadowgraphProduct> products;    // in the order given, no repeats
+  sim::Scene scene;                            // the scene framed: the photo calibration written beside
+                                               // each PNG takes its PMMA outline from the regions
 };
 
 // Reads root's [shadowgraph] table through `top` (so that top.finish() accepts it); nullopt when

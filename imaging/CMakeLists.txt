@@ -2,6 +2,8 @@ add_library(stresswave_imaging
   src/image_io.cpp
   src/medium.cpp
   src/calibration.cpp
+  src/specimen_edges.cpp
+  src/measure_fronts.cpp
   src/specimen.cpp
   src/background_division.cpp
   src/illumination.cpp

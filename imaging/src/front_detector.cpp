@@ -53,9 +53,15 @@ std::vector<std::vector<Eigen::Vector2d>> trace_about_origin(const cv::Mat& imag
   cv::sepFilter2D(unwrapped, unwrapped, CV_32F, cv::Mat::ones(1, 1, CV_32F), along, cv::Point(-1, -1), 0.0,
                   cv::BORDER_REPLICATE);
   std::vector<std::vector<Eigen::Vector2d>> curves_mm;
-  for (const auto& curve : trace_fronts(front_response(unwrapped, p.profile, sigma), allowed_polar, trace)) {
+  for (const auto& curve : trace_fronts(front_response(unwrapped, p.profile, sigma, p.band_balance), allowed_polar, trace)) {
+    // The smoothing along the angle smears a front past its ends (a short arc would come out
+    // longer than it is, and get a circle it cannot fix): 2 sigma of it are trimmed off each end.
+    const auto [first, last] = std::minmax_element(curve.begin(), curve.end(),
+                                                   [](const cv::Point2d& a, const cv::Point2d& b) { return a.y < b.y; });
+    const double keep_from = first->y + 2.0 * sigma_rows, keep_to = last->y - 2.0 * sigma_rows;
     std::vector<Eigen::Vector2d> mm;
     for (const auto& q : curve) {
+      if (q.y < keep_from || q.y > keep_to) continue;
       if (!polar.in_first_turn(q.y)) continue;  // the padding repeats the turn's start and end
       const cv::Point2d px = polar.to_image(q);
       mm.push_back(cal.to_mm({px.x, px.y}));
@@ -74,6 +80,10 @@ double median_distance_mm(const std::vector<Eigen::Vector2d>& points, const Circ
 
 }  // namespace
 
+double band_width_px(const DetectorParams& p, double mm_per_pixel) {
+  return p.band_width_mm ? *p.band_width_mm / mm_per_pixel : 4.0;
+}
+
 Detection detect_fronts(const cv::Mat& image, const Calibration& cal, const Specimen& specimen,
                         const DetectorParams& p) {
   if (image.type() != CV_32FC1) throw std::invalid_argument("detect_fronts: a grey float (CV_32FC1) image is required");
@@ -81,7 +91,7 @@ Detection detect_fronts(const cv::Mat& image, const Calibration& cal, const Spec
     throw std::invalid_argument(fmt::format("detect_fronts: the image is {} x {} px but the calibration is for {} x {} px",
                                             image.cols, image.rows, cal.image_size().width, cal.image_size().height));
   const double mm_per_px = cal.mm_per_pixel();
-  const double band_px = p.band_width_mm ? *p.band_width_mm / mm_per_px : 4.0;
+  const double band_px = band_width_px(p, mm_per_px);
   // A band pair's bands sit ~1.4 sigma either side of its zero crossing once smoothed at
   // sigma; a line of width w answers best near sigma = w / 3.
   const double sigma = std::max(1.0, p.profile == FrontProfile::band_pair ? band_px / 2.0 : band_px / 3.0);
@@ -101,10 +111,11 @@ Detection detect_fronts(const cv::Mat& image, const Calibration& cal, const Spec
   grouping.circle_rms_mm = 1.0 * mm_per_px;
   grouping.max_radius_mm = 3.0 * std::hypot(image.cols, image.rows) * mm_per_px;
   grouping.min_sagitta_mm = 4.0 * mm_per_px;
+  grouping.max_radius_sd_mm = 0.5 * mm_per_px;
 
   // Every front, traced in the image itself.
   std::vector<std::vector<Eigen::Vector2d>> curves_mm;
-  for (const auto& curve : trace_fronts(front_response(image, p.profile, sigma), allowed, trace)) {
+  for (const auto& curve : trace_fronts(front_response(image, p.profile, sigma, p.band_balance), allowed, trace)) {
     std::vector<Eigen::Vector2d> mm;
     for (const auto& q : curve) mm.push_back(cal.to_mm({q.x, q.y}));
     curves_mm.push_back(std::move(mm));

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include <Eigen/Dense>
@@ -30,6 +31,29 @@ double sagitta(const std::vector<Eigen::Vector2d>& points, const Circle& c) {
 bool acceptable(const Circle& c, const std::vector<Eigen::Vector2d>& points, const GroupingParams& p) {
   return c.radius <= p.max_radius_mm && c.rms <= p.circle_rms_mm &&
          sagitta(points, c) >= std::max(p.min_sagitta_mm, p.min_sagitta_fraction * c.radius);
+}
+
+// The standard error of the radius by the block jackknife (Kunsch 1989): the circle refitted
+// without each tenth of the arc in turn. Blocks along the arc, not single points, because a
+// traced front's errors are correlated along it over the smoothing length.
+double jackknife_radius_sd(const std::vector<Eigen::Vector2d>& points, const Circle& c) {
+  constexpr std::size_t blocks = 10;
+  std::vector<std::pair<double, std::size_t>> by_angle;
+  for (std::size_t i = 0; i < points.size(); ++i)
+    by_angle.push_back({std::atan2(points[i].y() - c.center.y(), points[i].x() - c.center.x()), i});
+  std::sort(by_angle.begin(), by_angle.end());
+  std::vector<double> radii;
+  for (std::size_t b = 0; b < blocks; ++b) {
+    std::vector<Eigen::Vector2d> rest;
+    for (std::size_t k = 0; k < by_angle.size(); ++k)
+      if (k * blocks / by_angle.size() != b) rest.push_back(points[by_angle[k].second]);
+    if (const auto fit = fit_circle_geometric(rest, c)) radii.push_back(fit->radius);
+  }
+  if (radii.size() < blocks) return std::numeric_limits<double>::infinity();
+  double mean = 0.0, sum2 = 0.0;
+  for (double r : radii) mean += r / static_cast<double>(blocks);
+  for (double r : radii) sum2 += (r - mean) * (r - mean);
+  return std::sqrt(sum2 * (blocks - 1.0) / blocks);
 }
 
 // The geometric fit of all the points, started from Kasa's.
@@ -155,6 +179,9 @@ std::vector<Front> group_fronts(const std::vector<std::vector<Eigen::Vector2d>>&
       if (part->points.size() >= params.min_points) split_into_circles(std::move(*part), params, pieces);
   }
   merge_circles(pieces, params);
+  for (auto& piece : pieces)
+    if (piece.circle && jackknife_radius_sd(piece.points, *piece.circle) > params.max_radius_sd_mm)
+      piece.circle.reset();
   std::stable_sort(pieces.begin(), pieces.end(), [](const Piece& a, const Piece& b) {
     if (a.circle.has_value() != b.circle.has_value()) return a.circle.has_value();
     return a.circle && a.circle->radius < b.circle->radius;

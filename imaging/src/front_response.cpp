@@ -29,7 +29,7 @@ cv::Mat derivative(const cv::Mat& image, int dx, int dy) {
 
 }  // namespace
 
-FrontResponse band_pair_response(const cv::Mat& image, double sigma_px) {
+FrontResponse band_pair_response(const cv::Mat& image, double sigma_px, double min_band_ratio) {
   const cv::Mat L = smoothed(image, sigma_px);
   const cv::Mat Lx = derivative(L, 1, 0), Ly = derivative(L, 0, 1);
   FrontResponse r{cv::Mat(L.size(), CV_32F), cv::Mat(L.size(), CV_32F), cv::Mat(L.size(), CV_32F),
@@ -48,7 +48,7 @@ FrontResponse band_pair_response(const cv::Mat& image, double sigma_px) {
       const double level = 0.5 * (fa + fb);
       const double da = a - level, db = b - level;
       const bool opposite = da * db < 0.0;
-      const bool both = std::min(std::abs(da), std::abs(db)) >= 0.35 * std::max(std::abs(da), std::abs(db));
+      const bool both = std::min(std::abs(da), std::abs(db)) >= min_band_ratio * std::max(std::abs(da), std::abs(db));
       const bool level_again = std::abs(fb - fa) <= 0.5 * std::abs(b - a);
       if (opposite && both && level_again) r.profile_ok.at<uchar>(y, x) = 255;
     }
@@ -83,8 +83,8 @@ FrontResponse dark_line_response(const cv::Mat& image, double sigma_px) {
   return r;
 }
 
-FrontResponse front_response(const cv::Mat& image, FrontProfile profile, double sigma_px) {
-  return profile == FrontProfile::band_pair ? band_pair_response(image, sigma_px)
+FrontResponse front_response(const cv::Mat& image, FrontProfile profile, double sigma_px, double min_band_ratio) {
+  return profile == FrontProfile::band_pair ? band_pair_response(image, sigma_px, min_band_ratio)
                                             : dark_line_response(image, sigma_px);
 }
 

@@ -109,7 +109,8 @@ bool is_png(const fs::path& p) {
 std::vector<std::string> shadowgraph_pngs(const fs::path& dir) {
   std::vector<std::string> names;
   for (const auto& e : fs::directory_iterator(dir))
-    if (e.path().filename().string().rfind("shadowgraph_", 0) == 0) names.push_back(e.path().filename().string());
+    if (e.path().filename().string().rfind("shadowgraph_", 0) == 0 && e.path().extension() == ".png")
+      names.push_back(e.path().filename().string());
   std::sort(names.begin(), names.end());
   return names;
 }
@@ -177,6 +178,8 @@ TEST(ShadowgraphCommand, WritesThePngsAndTheFloatArrays) {
       "shadowgraph_laplacian_020.0us.png", "shadowgraph_optical_010.0us.png", "shadowgraph_optical_020.0us.png"};
   EXPECT_EQ(shadowgraph_pngs(out), expected);
   for (const auto& name : expected) EXPECT_TRUE(is_png(out / name)) << name;
+  for (const auto& name : expected)  // each with its photo calibration (tested in tests/imaging)
+    EXPECT_TRUE(fs::exists(fs::path(out / name).replace_extension(".toml"))) << name;
   for (const auto& e : fs::directory_iterator(out))
     EXPECT_EQ(e.path().string().find(".tmp"), std::string::npos) << e.path();
 

@@ -6,6 +6,9 @@ target_link_libraries(imaging_paper_scene PUBLIC stresswave_imaging)
 
 add_executable(imaging_tests
   test_calibration.cpp
+  test_specimen_edges.cpp
+  test_short_arcs.cpp
+  test_simulated_shadowgraph.cpp
   test_image_io.cpp
   test_conditioning.cpp
   test_circle_fit.cpp
@@ -14,6 +17,7 @@ add_executable(imaging_tests
   test_photo_command.cpp
 )
 target_link_libraries(imaging_tests PRIVATE imaging_paper_scene stresswave_cli GTest::gtest_main nlohmann_json::nlohmann_json)
+target_include_directories(imaging_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_compile_definitions(imaging_tests PRIVATE
   STRESSWAVE_SOURCE_DIR="${STRESSWAVE_SOURCE_DIR}"
   STRESSWAVE_BINARY="$<TARGET_FILE:stresswave>")

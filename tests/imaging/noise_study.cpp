@@ -8,9 +8,8 @@
 #include <fmt/format.h>
 
 #include "paper_scene.hpp"
-#include "stresswave/imaging/conditioning.hpp"
 #include "stresswave/imaging/film_degradation.hpp"
-#include "stresswave/imaging/front_detector.hpp"
+#include "stresswave/imaging/measure_fronts.hpp"
 
 using namespace stresswave::imaging;
 
@@ -19,9 +18,9 @@ int main() {
   const Calibration cal(synthetic::paper_framing(0.2731, 1.5, size), size);
   const synthetic::PaperScene scene(24.0);
   const cv::Mat clean = synthetic::render_paper_scene(scene, cal);
-  const Specimen plate(scene.polygon_mm);
-  DetectorParams params;
-  params.min_radius_mm = 8.0;
+  FrontOptions options;
+  options.specimen = Specimen(scene.polygon_mm);
+  options.detector.min_radius_mm = 8.0;
   std::printf("| grain sigma (of full scale) | grain / ISW2 contrast | ISW found | ISW2 found | max radius error mm (px) | max centre error mm | fronts matching no truth |\n");
   std::printf("|---|---|---|---|---|---|---|\n");
   for (double grain : {0.0, 0.01, 0.02, 0.04, 0.06, 0.08, 0.10, 0.13, 0.16, 0.20}) {
@@ -30,7 +29,7 @@ int main() {
     for (std::uint64_t seed = 1; seed <= 5; ++seed) {
       FilmDegradation film{1.2, 0.35, 0.25, grain, 8};
       const cv::Mat photo = degrade_like_film(clean, film, seed);
-      const Detection d = detect_fronts(condition_photograph(photo, cv::Mat(), {}), cal, plate, params);
+      const Detection d = measure_fronts(photo, cal, options);
       for (const auto& f : d.fronts) {
         bool matched = false;
         for (std::size_t k = 0; k < 2; ++k) {

@@ -74,7 +74,7 @@ TEST(Calibration, PixelMillimetreRoundTrip) {
 TEST(Calibration, BadValuesNameTheirKey) {
   CalibrationParams both = scale(0.2, {10.0, 10.0});
   both.points = ScalePoints{{Eigen::Vector2d(0, 0), Eigen::Vector2d(10, 0)}, 5.0};
-  EXPECT_NE(error_of(both).find("both mm_per_pixel and points_px"), std::string::npos);
+  EXPECT_NE(error_of(both).find("more than one of mm_per_pixel, points_px and edges_px"), std::string::npos);
 
   CalibrationParams none;
   EXPECT_NE(error_of(none).find("no scale"), std::string::npos);

@@ -89,7 +89,20 @@ TEST(PhotoCommand, BadInputIsOneLineAndExitTwo) {
   const std::pair<std::string, std::string> cases[] = {
       {good + "colour = 3\n", "calibration.colour: unknown key"},
       {"[calibration]\nmm_per_pixel = 0.27\npoints_px = [[0, 0], [10, 0]]\npoints_distance_mm = 2\norigin_px = [40.0, 350.0]\n",
-       "contradicts mm_per_pixel"},
+       "calibration.points_px: contradicts another scale"},
+      {"[calibration]\nmm_per_pixel = 0.27\nedges_px = [[10, 10, 200, 10], [10, 300, 200, 300]]\n"
+       "edges_distance_mm = 80\norigin_px = [40.0, 350.0]\n",
+       "calibration.edges_px: contradicts another scale"},
+      {"[calibration]\nedges_px = [[10, 10, 200, 10], [10, 300, 200, 300]]\norigin_px = [40.0, 350.0]\n",
+       "calibration.edges_distance_mm: missing"},
+      {"[calibration]\nedges_px = [[10, 10, 200, 10]]\nedges_distance_mm = 80\norigin_px = [40.0, 350.0]\n",
+       "calibration.edges_px: has 1 edges"},
+      {"[calibration]\nedges_px = [[10, 10, 15, 10], [10, 300, 200, 300]]\nedges_distance_mm = 80\n"
+       "origin_px = [40.0, 350.0]\n",
+       "calibration.edges_px: edge 1 [[10, 10], [15, 10]] is 5 px long"},
+      {"[photo]\npicture_px = [[0, 0], [500, 399]]\n" + good, "photo.picture_px: [[0, 0], [500, 399]] is not inside"},
+      {"[photo]\npicture_px = [[0, 0], [100.5, 399]]\n" + good, "photo.picture_px: holds 100.5"},
+      {good + "[detector]\nband_balance = 2.0\n", "detector.band_balance"},
       {"[calibration]\norigin_px = [40.0, 350.0]\n", "calibration.mm_per_pixel: missing"},
       {"[calibration]\nmm_per_pixel = 0.27\norigin_px = [900.0, 350.0]\n", "calibration.origin_px: [900, 350] is outside"},
       {good + "[specimen]\npolygon_mm = [[0, 0], [1, 0]]\n", "specimen.polygon_mm"},

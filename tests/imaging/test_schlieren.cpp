@@ -33,9 +33,8 @@ double line_angle_deg(const std::vector<Eigen::Vector2d>& points) {
 double shock_angle_deg(const std::string& frame, std::size_t* points_in_band) {
   const cv::Mat grey = imaging::load_grey_image(kDir + frame);
   const auto setup = cli::read_photo_setup(kDir + "schlieren.toml");
-  const auto cal = cli::make_calibration(setup, grey.size());
-  const cv::Mat image = imaging::condition_photograph(grey, cv::Mat(), {*setup.detector.band_width_mm / cal.mm_per_pixel()});
-  const auto detection = imaging::detect_fronts(image, cal, setup.specimen, setup.detector);
+  const auto cal = cli::make_calibration(setup, grey);
+  const auto detection = cli::measure_photo_fronts(grey, cal, setup);
   std::vector<Eigen::Vector2d> best;
   for (const auto& f : detection.fronts) {
     std::vector<Eigen::Vector2d> band;

@@ -19,6 +19,10 @@ struct DetectorParams {
   // band_pair: distance between the dark and the bright band's centres; dark_line: the line's
   // width. Unset: 4 pixels.
   std::optional<double> band_width_mm;
+  // band_pair: the weaker band's contrast at least this fraction of the stronger's. A
+  // photographed front's bands are near equal; the simulation's wave is a smooth pulse whose
+  // leading flank has a weak dark band before a strong bright one (0.2 of it at 2 mm particles).
+  double band_balance = 0.35;
   // Also trace in the image unwrapped about the charge centre, smoothed along the angle: fronts
   // about the charge come out of far more grain, and replace their plain traces. Off for
   // photographs with no charge in them.
@@ -27,6 +31,9 @@ struct DetectorParams {
   std::optional<double> min_length_mm;  // shortest front; unset: 30 pixels
   double threshold_sigmas = 7.0;        // hysteresis high threshold; the low one is half
 };
+
+// The band width in pixels: band_width_mm at this scale, or 4 pixels when it is unset.
+double band_width_px(const DetectorParams& params, double mm_per_pixel);
 
 struct Detection {
   std::vector<Front> fronts;  // empty: no front could be found

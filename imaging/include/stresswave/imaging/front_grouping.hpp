@@ -23,6 +23,11 @@ struct GroupingParams {
   // as a front without a circle.
   double min_sagitta_mm = 1.0;
   double min_sagitta_fraction = 0.04;
+  // Nor does one whose radius is uncertain by more than this (its standard error by the block
+  // jackknife over tenths of the arc, checked on the final fronts): on short arcs centre and
+  // radius trade off, and the points' scatter says little of it (on a 38 deg arc of radius
+  // 60 mm with grain: rms 0.012 mm, jackknife 0.19 mm, the fit 0.56 mm off).
+  double max_radius_sd_mm = 1e9;
 };
 
 // `curves_mm`: traced curves in millimetres. A curve is split where it changes medium; from
