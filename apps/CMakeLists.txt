@@ -24,6 +24,8 @@ add_library(stresswave_cli
   report_velocities.cpp
   report_charts.cpp
   report_html.cpp
+  photo_comparison.cpp
+  report_command.cpp
 )
 target_include_directories(stresswave_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(stresswave_cli

@@ -16,5 +16,6 @@ void add_sim_command(CLI::App& app, Action& action);
 void add_trace_command(CLI::App& app, Action& action);
 void add_gauge_command(CLI::App& app, Action& action);
 void add_photo_command(CLI::App& app, Action& action);
+void add_report_command(CLI::App& app, Action& action);
 
 }  // namespace stresswave::cli

@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   add_trace_command(app, action);
   add_gauge_command(app, action);
   add_photo_command(app, action);
+  add_report_command(app, action);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
