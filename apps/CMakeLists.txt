@@ -8,6 +8,16 @@ add_library(stresswave_cli
   shadowgraph_output.cpp
   shadowgraph_calibration.cpp
   sim_command.cpp
+  run_summary.cpp
+  study_file.cpp
+  study_sweep.cpp
+  study_capture.cpp
+  study_measures.cpp
+  study_analysis.cpp
+  study_peer.cpp
+  study_runner.cpp
+  study_output.cpp
+  study_command.cpp
   trace_command.cpp
   gauge_command.cpp
   gauge_config.cpp

@@ -17,5 +17,6 @@ void add_trace_command(CLI::App& app, Action& action);
 void add_gauge_command(CLI::App& app, Action& action);
 void add_photo_command(CLI::App& app, Action& action);
 void add_report_command(CLI::App& app, Action& action);
+void add_study_command(CLI::App& app, Action& action);
 
 }  // namespace stresswave::cli

@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   add_gauge_command(app, action);
   add_photo_command(app, action);
   add_report_command(app, action);
+  add_study_command(app, action);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

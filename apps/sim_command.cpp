@@ -11,11 +11,11 @@
 
 #include "commands.hpp"
 #include "output_file.hpp"
+#include "run_summary.hpp"
 #include "scene_reader.hpp"
 #include "shadowgraph_output.hpp"
 #include "stresswave/sim/run_file.hpp"
 #include "stresswave/sim/simulation.hpp"
-#include "stresswave/sim/virtual_gauge.hpp"
 #include "toml_reader.hpp"
 
 namespace stresswave::cli {
@@ -54,36 +54,6 @@ class FileObserver : public sim::RunObserver {
   std::size_t index_ = 0;  // of the snapshot in run.h5 (/snapshots/NNNNN)
 };
 
-nlohmann::json summary_json(const sim::RunResult& r) {
-  nlohmann::json j;
-  j["status"] = r.stable ? "ok" : "unstable";
-  j["failure"] = r.stable ? nlohmann::json(nullptr) : nlohmann::json(r.failure);
-  j["particles"] = r.particles;
-  j["particles_by_material"] = r.particles_by_material;
-  j["steps"] = r.steps;
-  j["t_end"] = r.t_end;
-  j["wall_s"] = r.wall_s;
-  j["threads"] = r.threads;
-  j["particle_steps_per_s"] = r.particle_steps_per_s;
-  j["neighbours_mean"] = r.neighbours_mean;
-  j["pair_evaluations_per_s"] = r.pair_evaluations_per_s;
-  j["mass_error"] = r.mass_error;
-  j["momentum_error"] = r.momentum_error;
-  j["energy_error"] = r.energy_error;
-  j["gauges"] = nlohmann::json::object();
-  for (const auto& g : r.gauges) {
-    const auto arrival = sim::arrival_time(g);
-    j["gauges"][g.name] = {{"arrival_s", arrival ? nlohmann::json(*arrival) : nlohmann::json(nullptr)},
-                           {"peak", g.value.empty() ? nlohmann::json(nullptr) : nlohmann::json(*std::max_element(g.value.begin(), g.value.end()))},
-                           {"quantity", g.quantity},
-                           {"unit", g.unit}};
-    // The detonation is at t = 0 in a simulation: the mean speed from the charge is d / t.
-    if (g.distance_m)
-      j["gauges"][g.name]["mean_velocity_m_s"] = arrival ? nlohmann::json(*g.distance_m / *arrival) : nlohmann::json(nullptr);
-  }
-  return j;
-}
-
 int run_sim(const SimOptions& o) {
   LoadedScene loaded = read_scene(o.scene, o.overrides);
   if (o.threads > 0) loaded.scene.threads = o.threads;
@@ -98,7 +68,7 @@ int run_sim(const SimOptions& o) {
   const sim::RunResult result = sim::run_simulation(loaded.scene, observer);
   file.write_gauges(result.gauges);
   file.commit();
-  nlohmann::json summary = summary_json(result);
+  nlohmann::json summary = run_summary_json(result);
   summary["scene_file"] = o.scene;
   summary["dimension"] = loaded.scene.dimension;
   write_file_atomically((std::filesystem::path(o.out) / "summary.json").string(), summary.dump(2) + "\n");

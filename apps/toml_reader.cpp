@@ -182,6 +182,26 @@ std::vector<double> TomlReader::numbers(std::string_view key, int size, Bounds b
   return out;
 }
 
+std::vector<std::string> TomlReader::strings(std::string_view key) {
+  const toml::node* node = get(key);
+  if (!node) fail(key, "missing; required: an array of strings");
+  const toml::array* array = node->as_array();
+  if (!array) fail(key, fmt::format("is {}; allowed: an array of strings", type_name(*node)));
+  std::vector<std::string> out;
+  for (const auto& item : *array) {
+    const auto value = item.value_exact<std::string>();
+    if (!value) fail(key, fmt::format("holds {}; allowed: an array of strings", type_name(item)));
+    out.push_back(*value);
+  }
+  return out;
+}
+
+const toml::node& TomlReader::node(std::string_view key) {
+  const toml::node* found = get(key);
+  if (!found) fail(key, "missing; required: a value");
+  return *found;
+}
+
 std::vector<bool> TomlReader::booleans(std::string_view key, int size) {
   const toml::node* node = get(key);
   const std::string allowed = fmt::format("an array of {} booleans", size);

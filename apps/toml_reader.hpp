@@ -61,6 +61,9 @@ class TomlReader {
   // An array of numbers; `size` < 0 accepts any length.
   std::vector<double> numbers(std::string_view key, int size = -1, Bounds bounds = {});
   std::vector<bool> booleans(std::string_view key, int size);
+  std::vector<std::string> strings(std::string_view key);
+  // The value as it is, for callers that pass TOML values on (study sweeps); throws if absent.
+  const toml::node& node(std::string_view key);
   // An array of arrays of numbers, each of length `inner` (for points and polygons).
   std::vector<std::vector<double>> number_rows(std::string_view key, int inner);
 
