@@ -30,3 +30,4 @@ target_link_libraries(stresswave_sim
   PUBLIC Eigen3::Eigen stresswave_gauges
   PRIVATE OpenMP::OpenMP_CXX hdf5::hdf5 GSL::gsl fmt::fmt ${OpenCV_LIBS})
 target_include_directories(stresswave_sim PRIVATE ${OpenCV_INCLUDE_DIRS})
+add_subdirectory(bench)

@@ -39,11 +39,22 @@ struct CellGrid {
   }
 };
 
+// What a build needs besides its result, kept between builds: fresh allocations of this size
+// cost a page fault per page, which measured as much as the search itself.
 template <int D>
-CellGrid<D> build_grid(const std::vector<Vec<D>>& x, const std::vector<double>& h,
-                       const Periodicity<D>& periodic) {
-  const std::size_t n = x.size();
+struct Workspace {
   CellGrid<D> grid;
+  std::vector<long> cell_of_particle;
+  std::vector<std::size_t> counts;
+  std::vector<std::vector<std::uint32_t>> block_index;  // per thread
+  std::vector<std::size_t> block_begin;
+};
+
+template <int D>
+void build_grid(const std::vector<Vec<D>>& x, const std::vector<double>& h, const Periodicity<D>& periodic,
+                Workspace<D>& work) {
+  const std::size_t n = x.size();
+  CellGrid<D>& grid = work.grid;
   Vec<D> lo = Vec<D>::Constant(std::numeric_limits<double>::max());
   Vec<D> hi = Vec<D>::Constant(std::numeric_limits<double>::lowest());
   double h_min = std::numeric_limits<double>::max(), h_max = 0.0;
@@ -76,8 +87,10 @@ CellGrid<D> build_grid(const std::vector<Vec<D>>& x, const std::vector<double>& 
   }
   long cells = 1;
   for (int a = 0; a < D; ++a) cells *= grid.count[a];
-  std::vector<long> cell_of_particle(n);
-  std::vector<std::size_t> counts(cells + 1, 0);
+  std::vector<long>& cell_of_particle = work.cell_of_particle;
+  std::vector<std::size_t>& counts = work.counts;
+  cell_of_particle.resize(n);
+  counts.assign(cells + 1, 0);
   for (std::size_t i = 0; i < n; ++i) {
     cell_of_particle[i] = grid.flat(grid.cell_of(x[i]));
     ++counts[cell_of_particle[i] + 1];
@@ -91,21 +104,25 @@ CellGrid<D> build_grid(const std::vector<Vec<D>>& x, const std::vector<double>& 
     grid.order[counts[k]++] = static_cast<std::uint32_t>(i);
     grid.h_max[k] = std::max(grid.h_max[k], h[i]);
   }
-  return grid;
 }
 
 }  // namespace
 
 template <int D>
-NeighbourList cell_list_neighbours(const std::vector<Vec<D>>& x, const std::vector<double>& h,
-                                   const Periodicity<D>& periodic, ListKind kind) {
+void cell_list_neighbours(const std::vector<Vec<D>>& x, const std::vector<double>& h,
+                          const Periodicity<D>& periodic, ListKind kind, NeighbourList& out) {
   const std::size_t n = x.size();
   const bool half = kind == ListKind::half;
-  NeighbourList out;
   out.kind = kind;
   out.offset.assign(n + 1, 0);
-  if (n == 0) return out;
-  const CellGrid<D> grid = build_grid(x, h, periodic);
+  out.index.clear();
+  if (n == 0) return;
+  // Bound to a reference here: inside the parallel region the thread_local name would be each
+  // worker's own copy.
+  thread_local Workspace<D> kept;
+  Workspace<D>& work = kept;
+  build_grid(x, h, periodic, work);
+  const CellGrid<D>& grid = work.grid;
   const double h_max_all = *std::max_element(h.begin(), h.end());
   for (int a = 0; a < D; ++a)
     if (periodic.length[a] > 0.0 && (grid.count[a] - 1) / 2 * grid.size[a] < 2.0 * h_max_all)
@@ -113,8 +130,8 @@ NeighbourList cell_list_neighbours(const std::vector<Vec<D>>& x, const std::vect
 
   // Each thread handles one contiguous block of particles; blocks are joined in order, so
   // the list is the same for any thread count.
-  std::vector<std::vector<std::uint32_t>> block_index;
-  std::vector<std::size_t> block_begin;
+  std::vector<std::vector<std::uint32_t>>& block_index = work.block_index;
+  std::vector<std::size_t>& block_begin = work.block_begin;
 #pragma omp parallel
   {
     const int threads = omp_get_num_threads(), tid = omp_get_thread_num();
@@ -125,6 +142,7 @@ NeighbourList cell_list_neighbours(const std::vector<Vec<D>>& x, const std::vect
       for (int t = 0; t <= threads; ++t) block_begin[t] = n * t / threads;
     }
     std::vector<std::uint32_t>& local = block_index[tid];
+    local.clear();
     local.reserve((block_begin[tid + 1] - block_begin[tid]) * (half ? 20 : 40));
     for (std::size_t i = block_begin[tid]; i < block_begin[tid + 1]; ++i) {
       const double reach = h[i] + h_max_all;
@@ -181,6 +199,13 @@ NeighbourList cell_list_neighbours(const std::vector<Vec<D>>& x, const std::vect
   }
   out.index.reserve(total);
   for (auto& block : block_index) out.index.insert(out.index.end(), block.begin(), block.end());
+}
+
+template <int D>
+NeighbourList cell_list_neighbours(const std::vector<Vec<D>>& x, const std::vector<double>& h,
+                                   const Periodicity<D>& periodic, ListKind kind) {
+  NeighbourList out;
+  cell_list_neighbours(x, h, periodic, kind, out);
   return out;
 }
 
@@ -205,6 +230,8 @@ NeighbourList brute_force_neighbours(const std::vector<Vec<D>>& x, const std::ve
 #define STRESSWAVE_INSTANTIATE(D)                                                               \
   template NeighbourList cell_list_neighbours<D>(const std::vector<Vec<D>>&, const std::vector<double>&, \
                                                  const Periodicity<D>&, ListKind);                     \
+  template void cell_list_neighbours<D>(const std::vector<Vec<D>>&, const std::vector<double>&,          \
+                                        const Periodicity<D>&, ListKind, NeighbourList&);               \
   template NeighbourList brute_force_neighbours<D>(const std::vector<Vec<D>>&, const std::vector<double>&, \
                                                    const Periodicity<D>&, ListKind);
 STRESSWAVE_INSTANTIATE(1)

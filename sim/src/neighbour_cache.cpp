@@ -21,8 +21,8 @@ void NeighbourCache<D>::build(const std::vector<Vec<D>>& x, const std::vector<do
                               const Periodicity<D>& periodic) {
   widened_.resize(h.size());
   for (std::size_t i = 0; i < h.size(); ++i) widened_[i] = (1.0 + skin_) * h[i];
-  list_ = search_ == NeighbourSearch::tree ? tree_neighbours<D>(x, widened_, periodic, ListKind::half)
-                                           : cell_list_neighbours<D>(x, widened_, periodic, ListKind::half);
+  if (search_ == NeighbourSearch::tree) list_ = tree_neighbours<D>(x, widened_, periodic, ListKind::half);
+  else cell_list_neighbours<D>(x, widened_, periodic, ListKind::half, list_);
   x_built_.assign(x.begin(), x.begin() + static_cast<std::ptrdiff_t>(n_tracked));
   h_built_.assign(h.begin(), h.begin() + static_cast<std::ptrdiff_t>(n_tracked));
   ++builds_;

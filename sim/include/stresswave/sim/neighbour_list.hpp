@@ -47,6 +47,11 @@ template <int D>
 NeighbourList cell_list_neighbours(const std::vector<Vec<D>>& x, const std::vector<double>& h,
                                    const Periodicity<D>& periodic = {}, ListKind kind = ListKind::full);
 
+// The same into an existing list, reusing its memory (the solver's rebuilds).
+template <int D>
+void cell_list_neighbours(const std::vector<Vec<D>>& x, const std::vector<double>& h, const Periodicity<D>& periodic,
+                          ListKind kind, NeighbourList& out);
+
 template <int D>
 NeighbourList tree_neighbours(const std::vector<Vec<D>>& x, const std::vector<double>& h,
                               const Periodicity<D>& periodic = {}, ListKind kind = ListKind::full);
