@@ -1,0 +1,148 @@
+#!/usr/bin/python3
+"""Whole-run speed of stresswave, and LAMMPS's SPH shock tube measured in the same run.
+
+Runs `stresswave sim` on the bench shock tube (data/scenes/bench_shocktube_2d.toml: LAMMPS's
+SPH shock-tube example, 50,200 particles, 400 steps) and on the paper's scene (1 mm, to 60 us),
+each with 1 and 2 threads; then the shock tube from 10k to 1M particles (the periodic strip made
+wider) with 2 threads, where the time per step is the difference of a 30-step and a 10-step run
+divided by 20 (set-up and the first neighbour build cancel); then, back to back, LAMMPS with
+2 MPI ranks on the same problem (../shared/bench/lammps_sph_shocktube.sh, when present).
+Writes OUT/bench.json and OUT/time_per_step.png (log-log, against N and N log N), and prints a
+summary. Takes about 10 minutes on a 2-core machine (longer the first time LAMMPS is built).
+
+usage: sim/bench/run_benchmarks.py [--out DIR] [--exe build/bin/stresswave] [--lammps SCRIPT]
+                                   [--quick]   (--quick: 10k-200k only, no 1-thread paper run)
+"""
+import argparse
+import json
+import math
+import os
+import subprocess
+import sys
+import tempfile
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+BENCH = os.path.join(ROOT, "data", "scenes", "bench_shocktube_2d.toml")
+PAPER = os.path.join(ROOT, "data", "scenes", "pmma_corner.toml")
+
+
+def log(text):
+    print(f"[bench] {text}", file=sys.stderr, flush=True)
+
+
+def run_sim(exe, scene, threads, overrides):
+    with tempfile.TemporaryDirectory() as out:
+        cmd = [exe, "sim", scene, "--out", out, "--threads", str(threads)]
+        for o in overrides:
+            cmd += ["--set", o]
+        done = subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+        if done.returncode != 0:
+            raise RuntimeError(f"{' '.join(cmd)} failed: {done.stderr.strip().splitlines()[-1]}")
+        with open(os.path.join(out, "summary.json")) as f:
+            s = json.load(f)
+    keys = ("particles", "steps", "wall_s", "threads", "particle_steps_per_s", "neighbours_mean",
+            "pair_evaluations_per_s", "energy_error", "status")
+    return {k: s.get(k) for k in keys}
+
+
+def strip(rows):
+    """Overrides that make the periodic strip `rows` particles wide (N = 251 rows)."""
+    return [f"domain.upper=[150.5, {rows}.0]", f"regions.left.shape.box.upper=[0.5, {rows}.0]",
+            f"regions.right.shape.box.upper=[150.5, {rows}.0]"]
+
+
+def steps(n):
+    t = 0.05 * n
+    return [f"scene.t_end={t}", f"scene.outputs=[{t}]"]
+
+
+def run_lammps(script, particles, nsteps, ranks):
+    done = subprocess.run(["bash", script, str(particles), str(nsteps), str(ranks)], capture_output=True, text=True)
+    if done.returncode != 0:
+        raise RuntimeError(f"{script} failed: {done.stderr.strip()[-300:]}")
+    lines = [l for l in done.stdout.splitlines() if l.strip()]
+    summary = next((l for l in lines if l.startswith("code=LAMMPS")), "")
+    fields = dict(kv.split("=", 1) for kv in summary.split() if "=" in kv)
+    return {"particle_steps_per_s": float(lines[-1]), "particles": int(fields.get("atoms", 0)),
+            "steps": int(fields.get("steps", 0)), "loop_s": float(fields.get("loop_s", "nan")),
+            "mpi_ranks": int(fields.get("mpi_ranks", ranks)),
+            "neighbours_mean_listed": float(fields.get("ave_neighs_per_atom", "nan")),
+            "neighbour_builds": int(fields.get("neigh_builds", 0))}
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--out", default=os.path.join(ROOT, "out", "bench"))
+    ap.add_argument("--exe", default=os.path.join(ROOT, "build", "bin", "stresswave"))
+    ap.add_argument("--lammps", default=os.path.join(ROOT, "..", "shared", "bench", "lammps_sph_shocktube.sh"))
+    ap.add_argument("--quick", action="store_true")
+    a = ap.parse_args()
+    os.makedirs(a.out, exist_ok=True)
+    result = {"machine_cores": os.cpu_count(), "runs": {}, "scaling": [], "lammps": None}
+
+    for threads in (1, 2):
+        log(f"bench shock tube, {threads} thread(s)")
+        result["runs"][f"bench_shocktube_{threads}t"] = run_sim(a.exe, BENCH, threads, [])
+    paper = ["shadowgraph.times=[6.0e-5]", 'shadowgraph.products=["density"]']
+    for threads in ((2,) if a.quick else (1, 2)):
+        log(f"paper scene 1 mm to 60 us, {threads} thread(s)")
+        result["runs"][f"pmma_corner_{threads}t"] = run_sim(a.exe, PAPER, threads, paper)
+
+    rows_list = (40, 200, 800) if a.quick else (40, 200, 800, 2000, 4000)
+    for rows in rows_list:
+        log(f"scaling: {251 * rows} particles")
+        short = run_sim(a.exe, BENCH, 2, strip(rows) + steps(10))
+        long = run_sim(a.exe, BENCH, 2, strip(rows) + steps(30))
+        per_step = (long["wall_s"] - short["wall_s"]) / (long["steps"] - short["steps"])
+        result["scaling"].append({"particles": long["particles"], "time_per_step_s": per_step,
+                                  "neighbours_mean": long["neighbours_mean"]})
+
+    if os.path.exists(a.lammps):
+        log("LAMMPS SPH shock tube, 50,000 particles, 400 steps, 2 MPI ranks (back to back)")
+        result["lammps"] = run_lammps(a.lammps, 50000, 400, 2)
+        ours = result["runs"]["bench_shocktube_2t"]["particle_steps_per_s"]
+        result["ratio_to_lammps"] = ours / result["lammps"]["particle_steps_per_s"]
+    else:
+        log(f"no LAMMPS script at {a.lammps}: the peer is not measured")
+
+    plot(result["scaling"], os.path.join(a.out, "time_per_step.png"))
+    with open(os.path.join(a.out, "bench.json"), "w") as f:
+        json.dump(result, f, indent=2)
+    for name, r in result["runs"].items():
+        print(f"{name:22s} N={r['particles']:>8}  steps={r['steps']:>5}  wall={r['wall_s']:.2f} s  "
+              f"{r['particle_steps_per_s']:.3e} particle-steps/s  {r['pair_evaluations_per_s']:.3e} pairs/s  "
+              f"neighbours {r['neighbours_mean']:.1f}")
+    for s in result["scaling"]:
+        print(f"scaling N={s['particles']:>8}  {1e3 * s['time_per_step_s']:.2f} ms per step")
+    if result["lammps"]:
+        l = result["lammps"]
+        print(f"LAMMPS 2 ranks N={l['particles']}  {l['particle_steps_per_s']:.3e} particle-steps/s  "
+              f"(loop {l['loop_s']:.1f} s)  ratio stresswave/LAMMPS = {result['ratio_to_lammps']:.2f}")
+    print(os.path.join(a.out, "bench.json"))
+
+
+def plot(scaling, path):
+    n = [s["particles"] for s in scaling]
+    t = [1e3 * s["time_per_step_s"] for s in scaling]
+    fig, ax = plt.subplots(figsize=(6, 4.5))
+    ax.loglog(n, t, "o-", label="stresswave, 2 threads (bench shock tube)")
+    ref_n = n[0]
+    ax.loglog(n, [t[0] * x / ref_n for x in n], "k--", lw=0.8, label="proportional to N")
+    ax.loglog(n, [t[0] * x * math.log(x) / (ref_n * math.log(ref_n)) for x in n], "k:", lw=0.8,
+              label="proportional to N log N")
+    ax.set_xlabel("particles N")
+    ax.set_ylabel("wall time per step (ms)")
+    ax.set_title("Time per step against particle count")
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend()
+    fig.tight_layout()
+    fig.savefig(path, dpi=130)
+
+
+if __name__ == "__main__":
+    main()
