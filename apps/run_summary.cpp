@@ -19,6 +19,7 @@ nlohmann::json run_summary_json(const sim::RunResult& r) {
   j["particle_steps_per_s"] = r.particle_steps_per_s;
   j["neighbours_mean"] = r.neighbours_mean;
   j["pair_evaluations_per_s"] = r.pair_evaluations_per_s;
+  j["neighbour_builds"] = r.neighbour_builds;
   j["mass_error"] = r.mass_error;
   j["momentum_error"] = r.momentum_error;
   j["energy_error"] = r.energy_error;

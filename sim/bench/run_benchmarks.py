@@ -46,7 +46,7 @@ def run_sim(exe, scene, threads, overrides):
         with open(os.path.join(out, "summary.json")) as f:
             s = json.load(f)
     keys = ("particles", "steps", "wall_s", "threads", "particle_steps_per_s", "neighbours_mean",
-            "pair_evaluations_per_s", "energy_error", "status")
+            "pair_evaluations_per_s", "neighbour_builds", "energy_error", "status")
     return {k: s.get(k) for k in keys}
 
 

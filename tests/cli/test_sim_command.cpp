@@ -58,8 +58,11 @@ TEST(SimCommand, WritesTheContractOutputs) {
   EXPECT_TRUE(summary["failure"].is_null());
   for (const char* key : {"particles", "particles_by_material", "steps", "t_end", "wall_s", "threads",
                           "particle_steps_per_s", "neighbours_mean", "pair_evaluations_per_s", "mass_error",
-                          "momentum_error", "energy_error", "gauges"})
+                          "momentum_error", "energy_error", "gauges", "neighbour_builds"})
     EXPECT_TRUE(summary.contains(key)) << key;
+  // The Verlet list is built at the start and then only when the skin is used up.
+  EXPECT_GE(summary["neighbour_builds"].get<long>(), 1);
+  EXPECT_LE(summary["neighbour_builds"].get<long>(), summary["steps"].get<long>() + 1);
   EXPECT_EQ(summary["particles"], summary["particles_by_material"]["gas"]);
   EXPECT_DOUBLE_EQ(summary["t_end"].get<double>(), 0.05);
   EXPECT_TRUE(fs::exists(out / "run.xdmf"));
