@@ -13,25 +13,31 @@ namespace stresswave::sim {
 
 class PairScatter {
  public:
-  // Zeroed rows of `fields` quantities for n particles, per thread of the coming parallel region.
+  // Rows of `fields` quantities for n particles, per thread of the coming parallel region.
   void prepare(std::size_t n, int fields) {
     threads_ = omp_get_max_threads();
     n_ = n;
     fields_ = fields;
-    data_.assign(static_cast<std::size_t>(threads_) * fields * n, 0.0);
+    data_.resize(static_cast<std::size_t>(threads_) * fields * n);
   }
   int threads() const { return threads_; }
-  // The calling thread's block: particle j's row starts at j * fields (one cache line or two).
-  double* mine() { return data_.data() + static_cast<std::size_t>(omp_get_thread_num()) * fields_ * n_; }
-  // Over the threads, in thread order: the sum and the largest value of one field of particle i.
+  // The calling thread's block, zeroed by that thread: particle j's row starts at j * fields
+  // (one cache line or two).
+  double* mine() {
+    double* block = data_.data() + static_cast<std::size_t>(omp_get_thread_num()) * fields_ * n_;
+    std::fill(block, block + static_cast<std::size_t>(fields_) * n_, 0.0);
+    return block;
+  }
+  // Over the team's threads (called inside the region, after the pair loop's barrier), in
+  // thread order: the sum and the largest value of one field of particle i.
   double sum(std::size_t i, int field) const {
     double s = 0.0;
-    for (int t = 0; t < threads_; ++t) s += at(t, i, field);
+    for (int t = 0; t < omp_get_num_threads(); ++t) s += at(t, i, field);
     return s;
   }
   double max(std::size_t i, int field) const {
     double s = 0.0;
-    for (int t = 0; t < threads_; ++t) s = std::max(s, at(t, i, field));
+    for (int t = 0; t < omp_get_num_threads(); ++t) s = std::max(s, at(t, i, field));
     return s;
   }
 

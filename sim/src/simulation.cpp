@@ -103,19 +103,21 @@ class Solver {
   // Half a step of velocity, energy and density; the fixed particles' rates are what the
   // moving ones push into them, summed into the boundary's momentum and work.
   void kick(double half_dt) {
-    Vec<D> reaction = Vec<D>::Zero();
-    double work = 0.0;
-    for (std::size_t i = 0; i < P_.size(); ++i) {
+    const std::size_t n = P_.size();
+    const std::vector<double>& M = mass();
+    double reaction[D] = {}, work = 0.0;
+#pragma omp parallel for schedule(static) reduction(+ : reaction[:D], work)
+    for (std::size_t i = 0; i < n; ++i) {
       if (P_.fixed[i]) {
-        reaction += mass()[i] * P_.dv_dt[i];
-        work += mass()[i] * P_.de_dt[i];
+        for (int a = 0; a < D; ++a) reaction[a] += M[i] * P_.dv_dt[i][a];
+        work += M[i] * P_.de_dt[i];
         continue;
       }
       P_.v[i] += half_dt * P_.dv_dt[i];
       P_.e[i] += half_dt * P_.de_dt[i];
       P_.rho[i] += half_dt * P_.drho_dt[i];
     }
-    boundary_impulse_ += half_dt * reaction;
+    for (int a = 0; a < D; ++a) boundary_impulse_[a] += half_dt * reaction[a];
     boundary_work_ += half_dt * work;
   }
   void drift(double dt) {
