@@ -19,8 +19,6 @@ struct NeighbourList {
   ListKind kind = ListKind::full;
   std::vector<std::size_t> offset;  // size N + 1
   std::vector<std::uint32_t> index;
-
-  std::size_t count(std::size_t i) const { return offset[i + 1] - offset[i]; }
 };
 
 // Per-axis periodicity of the domain: a particle near one face sees those near the other.
