@@ -8,6 +8,7 @@
 #include "calibration_reader.hpp"
 #include "front_matching.hpp"
 #include "front_velocity.hpp"
+#include "shadowgraph_calibration.hpp"
 #include "output_file.hpp"
 #include "side_by_side_panel.hpp"
 #include "stresswave/imaging/image_io.hpp"
@@ -67,13 +68,12 @@ Photo load_photo(const PhotoInput& input) {
   return {std::move(grey), std::move(setup), std::move(cal)};
 }
 
-// The band width the detector looks for on the simulation's shadowgraph: the photograph's,
-// or, where wider, `band_per_h` smoothing lengths (its fronts are as wide as a few kernels).
+// The band width the detector looks for on the simulation's shadowgraph: the one `stresswave
+// sim` writes into its shadowgraphs' calibrations, or the photograph's where wider.
 double simulation_band_mm(const Photo& photo, const RunContext& context) {
-  const double h0_mm = context.scene.scene.sph.spacing * context.scene.scene.sph.h_factor * 1e3;
   const double photo_band_mm =
       imaging::band_width_px(photo.setup.detector, photo.calibration.mm_per_pixel()) * photo.calibration.mm_per_pixel();
-  return std::max(photo_band_mm, context.band_per_h * h0_mm);
+  return std::max(photo_band_mm, simulated_front_bands(context.scene.scene).width_mm);
 }
 
 // The simulation's shadowgraph framed like the photograph, and its fronts measured as the
@@ -86,7 +86,7 @@ std::pair<cv::Mat, imaging::Detection> simulated(const Photo& photo, const RunCo
   imaging::FrontOptions options = front_options(photo.setup);
   options.background = cv::Mat();
   options.detector.band_width_mm = simulation_band_mm(photo, context);
-  options.detector.band_balance = context.band_balance;
+  options.detector.band_balance = simulated_front_bands(context.scene.scene).balance;
   imaging::Detection detection = imaging::measure_fronts(image, photo.calibration, options);
   return {std::move(image), std::move(detection)};
 }

@@ -28,12 +28,6 @@ struct RunContext {
   const sim::RunReader& run;
   const LoadedScene& scene;
   std::string run_path;
-  // The detector's band width and band balance on the simulation's shadowgraphs, as the
-  // calibrations `stresswave sim` writes beside its shadowgraph PNGs set them
-  // (shadowgraph_calibration.cpp: the simulated front is about 5 smoothing lengths h0 =
-  // spacing x h_factor wide, its bands unequal); the photograph's band width when wider.
-  double band_per_h = 5.0;
-  double band_balance = 0.2;
 };
 
 // The photograph's entry of report.json: "status" is "paired" (with "panel", the figure's file

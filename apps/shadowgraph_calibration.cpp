@@ -102,16 +102,18 @@ std::string shadowgraph_calibration_toml(const sim::PixelGrid& grid, int upscale
   } else {
     text += fmt::format("# [specimen]: {}\n", specimen.note);
   }
-  // The simulated wave is smeared over a few smoothing lengths (its band pair 6 mm wide at
-  // h0 = 1.2 mm in the paper's scene), and sits on the broad halo of its own leading flank,
-  // which makes its bands unequal against the local level (0.3 to 1 of each other there).
-  const double h0_mm = scene.sph.h_factor * scene.sph.spacing * 1e3;
+  const SimulatedFrontBands bands = simulated_front_bands(scene);
   text += fmt::format(
       "\n[detector]   # the simulated front: a band pair about 5 smoothing lengths wide, its bands unequal\n"
       "band_width_mm = {}\n"
-      "band_balance = 0.2\n",
-      toml_number(5.0 * h0_mm));
+      "band_balance = {}\n",
+      toml_number(bands.width_mm), toml_number(bands.balance));
   return text;
+}
+
+SimulatedFrontBands simulated_front_bands(const sim::Scene& scene) {
+  const double h0_mm = scene.sph.h_factor * scene.sph.spacing * 1e3;
+  return {5.0 * h0_mm, 0.2};
 }
 
 }  // namespace stresswave::cli

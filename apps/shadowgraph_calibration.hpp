@@ -40,6 +40,16 @@ struct SceneSpecimen {
 };
 SceneSpecimen scene_specimen(const sim::Scene& scene);
 
+// What the detector looks for on the simulation's shadowgraphs: the simulated wave is smeared
+// over a few smoothing lengths (its band pair 6 mm wide at h0 = 1.2 mm in the paper's scene),
+// and sits on the broad halo of its own leading flank, which makes its bands unequal against
+// the local level (0.3 to 1 of each other there): a band pair 5 h0 wide, balance 0.2.
+struct SimulatedFrontBands {
+  double width_mm;
+  double balance;
+};
+SimulatedFrontBands simulated_front_bands(const sim::Scene& scene);
+
 // The text of the calibration file of a shadowgraph PNG of `png_rows` rows whose picture is
 // the grid scaled up by `upscale`, at `time` s.
 std::string shadowgraph_calibration_toml(const sim::PixelGrid& grid, int upscale, int png_rows, double time,

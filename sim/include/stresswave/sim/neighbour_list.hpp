@@ -27,15 +27,11 @@ struct Periodicity {
   Vec<D> length = Vec<D>::Zero();  // zero on axes that are not periodic
   // The nearest image of a separation of two particles inside the domain (|dx| < length).
   Vec<D> wrap(Vec<D> dx) const {
-    for (int k = 0; k < D; ++k)
-      if (length[k] > 0.0) {
-        if (dx[k] > 0.5 * length[k]) dx[k] -= length[k];
-        else if (dx[k] < -0.5 * length[k]) dx[k] += length[k];
-      }
+    for (int k = 0; k < D; ++k) dx[k] = wrap_component(dx[k], length[k]);
     return dx;
   }
-  // The same for one component, without a branch (for vectorised pair loops); exact where the
-  // axis is not periodic (length 0).
+  // The same for one component, without a branch (pair loops would mispredict one); exact
+  // where the axis is not periodic (length 0).
   static double wrap_component(double d, double length) {
     return d - length * (static_cast<double>(d > 0.5 * length) - static_cast<double>(d < -0.5 * length));
   }
