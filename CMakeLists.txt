@@ -19,6 +19,9 @@ option(STRESSWAVE_NATIVE "compile for this machine's instruction set (-march=nat
 if(STRESSWAVE_NATIVE)
   add_compile_options(-march=native)
 endif()
+# std::sqrt need not set errno (nothing reads it): without this, every sqrt in a pair loop is a
+# possible library call, which keeps the loop scalar.
+add_compile_options(-fno-math-errno)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)

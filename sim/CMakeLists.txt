@@ -1,5 +1,6 @@
 add_library(stresswave_sim
   src/cell_list.cpp
+  src/cluster_list.cpp
   src/spatial_order.cpp
   src/neighbour_cache.cpp
   src/tree.cpp

@@ -1,7 +1,8 @@
 // Google Benchmark micro-benchmarks of the solver's inner parts on a 2D lattice of N particles
 // with the bench shock tube's kernel support of 4 spacings (h = 2 spacings, about 50
-// neighbours): the kernel, the neighbour search (half list, cell list), the summation-density
-// pass and the force pass. items_per_second counts pairs within the support (each pair once).
+// neighbours): the kernel, the neighbour search (each particle's neighbour clusters, see
+// cluster_list.hpp), the summation-density pass and the force pass. items_per_second counts
+// pairs within the support (each pair once) for the passes, particles for the search.
 //   build/bin/sim_micro_benchmarks [--benchmark_filter=Density]
 #include <benchmark/benchmark.h>
 
@@ -9,6 +10,7 @@
 #include <random>
 
 #include "stresswave/sim/kernel.hpp"
+#include "stresswave/sim/neighbour_cache.hpp"
 #include "stresswave/sim/neighbour_list.hpp"
 #include "stresswave/sim/spatial_order.hpp"
 #include "stresswave/sim/sph_rates.hpp"
@@ -39,12 +41,10 @@ Particles<2> lattice(std::size_t n_side) {
   return P;
 }
 
-std::size_t pairs_in_support(const Particles<2>& P, const NeighbourList& nl) {
-  std::size_t pairs = 0;
-  for (std::size_t i = 0; i < P.size(); ++i)
-    for (std::size_t s = nl.offset[i]; s < nl.offset[i + 1]; ++s)
-      pairs += (P.x[i] - P.x[nl.index[s]]).norm() < P.h[i] + P.h[nl.index[s]];
-  return pairs;
+// Each pair within the support once.
+std::size_t pairs_in_support(const Particles<2>& P) {
+  const NeighbourList nl = cell_list_neighbours<2>(P.x, P.h, {}, ListKind::half);
+  return nl.index.size();
 }
 
 void BM_KernelDerivative(benchmark::State& state) {
@@ -57,42 +57,47 @@ void BM_KernelDerivative(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
 }
 
+// The solver's search (neighbour_cache.hpp, no skin): the clusters within reach of each
+// particle. items_per_second counts particles.
 void BM_NeighbourSearch(benchmark::State& state) {
   const auto P = lattice(static_cast<std::size_t>(state.range(0)));
-  NeighbourList nl;
-  cell_list_neighbours<2>(P.x, P.h, {}, ListKind::half, nl);  // first touch of the memory, untimed
+  NeighbourCache<2> cache(0.0, NeighbourSearch::cell_list);
+  cache.build(P.x, P.h, P.size(), {});  // first touch of the memory, untimed
   for (auto _ : state) {
-    cell_list_neighbours<2>(P.x, P.h, {}, ListKind::half, nl);  // as the solver does, into the kept list
-    benchmark::DoNotOptimize(nl.index.data());
+    cache.build(P.x, P.h, P.size(), {});
+    benchmark::DoNotOptimize(cache.clusters().index.data());
   }
-  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(nl.index.size()));
-  state.counters["particles"] = static_cast<double>(P.size());
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(P.size()));
+  state.counters["clusters_per_particle"] =
+      static_cast<double>(cache.clusters().index.size()) / static_cast<double>(P.size());
 }
 
 void BM_SummationDensity(benchmark::State& state) {
   auto P = lattice(static_cast<std::size_t>(state.range(0)));
-  const auto nl = cell_list_neighbours<2>(P.x, P.h, {}, ListKind::half);
+  NeighbourCache<2> cache(0.0, NeighbourSearch::cell_list);
+  cache.build(P.x, P.h, P.size(), {});
   for (auto _ : state) {
-    summation_density(P, nl, Periodicity<2>{});
+    summation_density(P, cache.clusters(), Periodicity<2>{});
     benchmark::DoNotOptimize(P.rho.data());
   }
-  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(pairs_in_support(P, nl)));
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(pairs_in_support(P)));
   state.counters["particles"] = static_cast<double>(P.size());
 }
 
 void BM_ForcePass(benchmark::State& state) {
   auto P = lattice(static_cast<std::size_t>(state.range(0)));
-  const auto nl = cell_list_neighbours<2>(P.x, P.h, {}, ListKind::half);
+  NeighbourCache<2> cache(0.0, NeighbourSearch::cell_list);
+  cache.build(P.x, P.h, P.size(), {});
   RateSettings settings;
   settings.pressure_gradient = PressureGradient::eq8;
   settings.continuity = Continuity::summation;
   settings.alpha = 0.75;
   settings.beta = 0.0;
   for (auto _ : state) {
-    compute_rates(P, nl, settings, Periodicity<2>{});
+    compute_rates(P, cache.clusters(), settings, Periodicity<2>{});
     benchmark::DoNotOptimize(P.dv_dt.data());
   }
-  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(pairs_in_support(P, nl)));
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(pairs_in_support(P)));
   state.counters["particles"] = static_cast<double>(P.size());
 }
 

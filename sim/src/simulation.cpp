@@ -84,14 +84,14 @@ class Solver {
     Particles<D>& S = *sums_;
     if (rates_.continuity == Continuity::summation) {
       if constexpr (D == 2) {
-        if (mirror_) mirror_->summation_density(P_, neighbours_.list());
-        else summation_density(S, neighbours_.list(), periodic_);
+        if (mirror_) mirror_->summation_density(P_, neighbours_.clusters());
+        else summation_density(S, neighbours_.clusters(), periodic_);
       } else {
-        summation_density(S, neighbours_.list(), periodic_);
+        summation_density(S, neighbours_.clusters(), periodic_);
       }
     }
     update_pressure_and_sound_speed(S, scene_.materials);
-    compute_rates(S, neighbours_.list(), rates_, periodic_);
+    compute_rates(S, neighbours_.clusters(), rates_, periodic_);
     pair_evaluations_ += std::accumulate(S.neighbour_count.begin(), S.neighbour_count.begin() + static_cast<std::ptrdiff_t>(P_.size()), 0.0);
     if constexpr (D == 2) {
       if (mirror_) {

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "pair_scatter.hpp"
+#include "cluster_lanes.hpp"
 
 #include "stresswave/sim/kernel.hpp"
 
@@ -12,7 +12,11 @@ namespace stresswave::sim {
 
 namespace {
 
-// Each pair (i, j > i) of a half list is evaluated once and gives both particles their rates.
+// Particle i against each neighbouring cluster, the cluster's eight particles j in the vector
+// lanes (cluster_list.hpp), and each particle's rates summed by the thread that owns it. Every
+// pair is thus evaluated twice, once from each side, with the same operations on the same
+// operands (sums and products commute, dx_ji = -dx_ij exactly), so that f_ji = -f_ij to the
+// last bit and momentum is conserved as with pairs evaluated once.
 // The pressure terms are written with per-particle weights, so that a pair needs no division
 // for them: w = p / rho with Eq. 9, (p_i + p_j) / (rho_i rho_j) = w_i / rho_j + w_j / rho_i (the
 // paper's form: it weights by volume, so the 1000:1 density jump at PMMA/air does not blow up
@@ -23,142 +27,145 @@ namespace {
 // conserve total energy exactly with the momentum equation; only the compatible one keeps
 // e_i > 0 where neighbours' pressures differ by orders of magnitude.
 template <int D, PressureGradient Form, Continuity Cont, EnergyEquation Energy>
-void rates(Particles<D>& P, const NeighbourList& nl, double alpha, double beta,
+void rates(Particles<D>& P, const ClusterList& clusters, double alpha, double beta,
            const Periodicity<D>& periodic) {
-  if (nl.kind != ListKind::half) throw std::logic_error("compute_rates needs a half neighbour list");
   using Kernel = CubicSpline<D>;
-  constexpr int DE = D, DRHO = D + 1, MU = D + 2, COUNT = D + 3, FIELDS = D + 4;  // a scatter row
+  constexpr int L = ClusterList::size;
   const std::size_t n = P.size();
-  // Work arrays kept between calls; bound to references here because inside the parallel
-  // region a thread_local name would mean each worker's own (empty) copy.
-  thread_local PairScatter scatter_kept;
-  thread_local std::vector<double> inv_rho_kept, weight_kept;
-  PairScatter& scatter = scatter_kept;
-  std::vector<double>&inv_rho = inv_rho_kept, &weight = weight_kept;
-  scatter.prepare(n, FIELDS);
-  inv_rho.resize(n);
-  weight.resize(n);
-  const double* x = P.x.data()->data();
-  const double* v = P.v.data()->data();
-  const double *h = P.h.data(), *m = P.m.data(), *rho = P.rho.data(), *c = P.c.data();
-  const int* material = P.material.data();
-  const std::uint32_t* index = nl.index.data();
-  double length[D];
-  for (int a = 0; a < D; ++a) length[a] = periodic.length[a];
-#pragma omp parallel num_threads(scatter.threads())
+  if (clusters.particles() != n) throw std::logic_error("compute_rates: the cluster list is of another particle set");
+  // The second particles' fields in the clusters' lanes (cluster_lanes.hpp); kept between
+  // calls, and bound here because inside the parallel region a thread_local name would mean
+  // each worker's own (empty) copy.
+  // (The material as a double: an int compared in the lanes keeps them from being vectorised.)
+  thread_local std::vector<double> x_kept[D], v_kept[D], h_kept, m_kept, rho_kept, inv_rho_kept, weight_kept, c_kept,
+      material_kept;
+  std::vector<double>(&x_j)[D] = x_kept;
+  std::vector<double>(&v_j)[D] = v_kept;
+  lane_axes(clusters, P.x, far_away, x_j);
+  lane_axes(clusters, P.v, 0.0, v_j);
+  lane_copy(clusters, P.h.data(), 1.0, h_kept);
+  lane_copy(clusters, P.m.data(), 0.0, m_kept);
+  lane_copy(clusters, P.rho.data(), 1.0, rho_kept);
+  lane_copy(clusters, P.c.data(), 0.0, c_kept);
+  lane_copy(clusters, P.p.data(), 0.0, weight_kept);  // made the weights below
+  lane_copy(clusters, P.material.data(), -1.0, material_kept);
+  inv_rho_kept.resize(clusters.lane.size());
+  const double *h = h_kept.data(), *m = m_kept.data(), *rho = rho_kept.data(), *c = c_kept.data();
+  double *inv_rho = inv_rho_kept.data(), *weight = weight_kept.data();
+  const double* material = material_kept.data();
+  const double *x0 = x_j[0].data(), *x1 = x_j[D > 1 ? 1 : 0].data(), *x2 = x_j[D > 2 ? 2 : 0].data();
+  const double *v0 = v_j[0].data(), *v1 = v_j[D > 1 ? 1 : 0].data(), *v2 = v_j[D > 2 ? 2 : 0].data();
+  const double L0 = periodic.length[0], L1 = D > 1 ? periodic.length[D > 1 ? 1 : 0] : 0.0,
+               L2 = D > 2 ? periodic.length[D > 2 ? 2 : 0] : 0.0;
+#pragma omp parallel
   {
 #pragma omp for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) {
-      inv_rho[i] = 1.0 / rho[i];
-      weight[i] = Form == PressureGradient::eq9 ? P.p[i] * inv_rho[i] : P.p[i] * inv_rho[i] * inv_rho[i];
+    for (std::size_t k = 0; k < clusters.lane.size(); ++k) {
+      inv_rho[k] = 1.0 / rho[k];
+      // (in the same order as for the first particle below: f_ji = -f_ij to the bit)
+      weight[k] = Form == PressureGradient::eq9 ? weight[k] * inv_rho[k] : weight[k] * inv_rho[k] * inv_rho[k];
     }
-    double* theirs = scatter.mine();
 #pragma omp for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
-      double x_i[D], v_i[D], dv[D] = {};
-      for (int a = 0; a < D; ++a) x_i[a] = x[D * i + a], v_i[a] = v[D * i + a];
-      const double rho_i = rho[i], inv_rho_i = inv_rho[i], w_i = weight[i], c_i = c[i], h_i = h[i], m_i = m[i];
-      const int material_i = material[i];
-      double drho = 0.0, de = 0.0, max_mu = 0.0, count = 0.0;
-      for (std::size_t s = nl.offset[i]; s < nl.offset[i + 1]; ++s) {
-        const std::size_t j = index[s];
-        double dx[D], r2 = 0.0;
-        for (int a = 0; a < D; ++a) {
-          dx[a] = Periodicity<D>::wrap_component(x_i[a] - x[D * j + a], length[a]);
-          r2 += dx[a] * dx[a];
+      double x_i[3] = {}, v_i[3] = {};
+      for (int a = 0; a < D; ++a) x_i[a] = P.x[i][a], v_i[a] = P.v[i][a];
+      const double x_i0 = x_i[0], x_i1 = x_i[1], x_i2 = x_i[2], v_i0 = v_i[0], v_i1 = v_i[1], v_i2 = v_i[2];
+      const double h_i = P.h[i], rho_i = P.rho[i], inv_rho_i = 1.0 / rho_i, c_i = P.c[i];
+      const double w_i = Form == PressureGradient::eq9 ? P.p[i] * inv_rho_i : P.p[i] * inv_rho_i * inv_rho_i;
+      const double material_i = P.material[i];
+      // Per lane; summed over the lanes at the end.
+      double dv0[L] = {}, dv1[L] = {}, dv2[L] = {}, drho[L] = {}, de[L] = {}, max_mu[L] = {}, inside_count[L] = {};
+      for (std::size_t s = clusters.offset[i]; s < clusters.offset[i + 1]; ++s) {
+        const std::size_t first = static_cast<std::size_t>(L) * clusters.index[s];
+#pragma omp simd
+        for (int l = 0; l < L; ++l) {
+          const std::size_t j = first + l;
+          // The axes written out, a scalar each: the compiler does not vectorise the lanes
+          // over an array indexed by the axis.
+          const double dx0 = Periodicity<D>::wrap_component(x_i0 - x0[j], L0);
+          const double dx1 = D > 1 ? Periodicity<D>::wrap_component(x_i1 - x1[j], L1) : 0.0;
+          const double dx2 = D > 2 ? Periodicity<D>::wrap_component(x_i2 - x2[j], L2) : 0.0;
+          const double r2 = dx0 * dx0 + dx1 * dx1 + dx2 * dx2;
+          const double vr = (v_i0 - v0[j]) * dx0 + (D > 1 ? (v_i1 - v1[j]) * dx1 : 0.0) +
+                            (D > 2 ? (v_i2 - v2[j]) * dx2 : 0.0);
+          const double h_ij = 0.5 * (h_i + h[j]);
+          // Pairs beyond the support give nothing (the kernel's gradient vanishes there; |mu|
+          // and the count are masked); i itself and any coincident particle (r = 0) exert no
+          // pair force.
+          const double inside = (r2 < Kernel::support * Kernel::support * h_ij * h_ij) & (r2 > 0.0) ? 1.0 : 0.0;
+          const double r = std::sqrt(r2);
+          const double f_w = inside * Kernel::derivative(r, h_ij) / (r + (1.0 - inside));  // grad W = f_w dx
+          const double v_dot_grad = f_w * vr;
+          // Monaghan's Pi_ij: acts only between approaching particles (vr < 0).
+          const double mu = h_ij * std::min(vr, 0.0) / (r2 + 0.01 * h_ij * h_ij);
+          const double pi_ij = (-alpha * 0.5 * (c_i + c[j]) * mu + beta * mu * mu) / (0.5 * (rho_i + rho[j]));
+          // Between two materials only compression is passed on: a solid in tension does not
+          // pull the air after it (the interface would open), it lets go.
+          const bool interface = material[j] != material_i;
+          const double w_j = weight[j];  // (std::max of an array element would keep the lanes scalar)
+          const double wi = interface ? std::max(w_i, 0.0) : w_i;
+          const double wj = interface ? std::max(w_j, 0.0) : w_j;
+          const double p_term = Form == PressureGradient::eq9 ? wi * inv_rho[j] + wj * inv_rho_i : wi + wj;
+          const double force = (p_term + pi_ij) * f_w;
+          dv0[l] -= m[j] * force * dx0;  // Eq. 10, momentum
+          dv1[l] -= m[j] * force * dx1;
+          dv2[l] -= m[j] * force * dx2;
+          if constexpr (Energy == EnergyEquation::eq10) {  // Eq. 10, energy
+            de[l] += m[j] * 0.5 * (p_term + pi_ij) * v_dot_grad;
+          } else {  // its compatible form
+            const double own_i = Form == PressureGradient::eq9 ? wi * inv_rho[j] : wi;
+            de[l] += m[j] * (own_i + 0.5 * pi_ij) * v_dot_grad;
+          }
+          if constexpr (Cont == Continuity::eq10) {  // Eq. 10, continuity
+            drho[l] += m[j] * v_dot_grad;
+          } else if constexpr (Cont == Continuity::volume) {
+            // The volume-weighted form reads a neighbour of another material only if that one
+            // is the denser: the gas or air beside a moving solid expands or compresses with
+            // it, but a stiff solid must not read the air's motion as its own strain.
+            drho[l] += !interface || rho[j] > rho_i ? rho_i * m[j] * inv_rho[j] * v_dot_grad : 0.0;
+          }
+          const double mu_l = max_mu[l];
+          max_mu[l] = std::max(mu_l, -mu * inside);
+          inside_count[l] += inside;
         }
-        const double h_ij = 0.5 * (h_i + h[j]);
-        // Pairs in the list's skin, beyond the support, are skipped (cheaper than evaluating
-        // them to zero); coincident particles exert no pair force.
-        if (!(r2 < Kernel::support * Kernel::support * h_ij * h_ij && r2 > 0.0)) continue;
-        const double r = std::sqrt(r2);
-        const double f_w = Kernel::derivative(r, h_ij) / r;  // grad W = f_w dx
-        double vr = 0.0, v_dot_grad = 0.0;
-        for (int a = 0; a < D; ++a) {
-          const double v_ij = v_i[a] - v[D * j + a];
-          vr += v_ij * dx[a];
-          v_dot_grad += v_ij * f_w * dx[a];
-        }
-        // Monaghan's Pi_ij: acts only between approaching particles (vr < 0).
-        const double mu = h_ij * std::min(vr, 0.0) / (r2 + 0.01 * h_ij * h_ij);
-        const double rho_j = rho[j], inv_rho_j = inv_rho[j], m_j = m[j];
-        const double pi_ij = (-alpha * 0.5 * (c_i + c[j]) * mu + beta * mu * mu) / (0.5 * (rho_i + rho_j));
-        // Between two materials only compression is passed on: a solid in tension does not
-        // pull the air after it (the interface would open), it lets go.
-        const bool interface = material[j] != material_i;
-        const double wi = interface ? std::max(w_i, 0.0) : w_i;
-        const double wj = interface ? std::max(weight[j], 0.0) : weight[j];
-        const double p_term = Form == PressureGradient::eq9 ? wi * inv_rho_j + wj * inv_rho_i : wi + wj;
-        const double force = (p_term + pi_ij) * f_w;
-        double* row = theirs + j * FIELDS;
-        for (int a = 0; a < D; ++a) {  // Eq. 10, momentum
-          dv[a] -= m_j * force * dx[a];
-          row[a] += m_i * force * dx[a];
-        }
-        if constexpr (Energy == EnergyEquation::eq10) {  // Eq. 10, energy
-          de += m_j * 0.5 * (p_term + pi_ij) * v_dot_grad;
-          row[DE] += m_i * 0.5 * (p_term + pi_ij) * v_dot_grad;
-        } else {  // its compatible form
-          const double own_i = Form == PressureGradient::eq9 ? wi * inv_rho_j : wi;
-          const double own_j = Form == PressureGradient::eq9 ? wj * inv_rho_i : wj;
-          de += m_j * (own_i + 0.5 * pi_ij) * v_dot_grad;
-          row[DE] += m_i * (own_j + 0.5 * pi_ij) * v_dot_grad;
-        }
-        if constexpr (Cont == Continuity::eq10) {  // Eq. 10, continuity
-          drho += m_j * v_dot_grad;
-          row[DRHO] += m_i * v_dot_grad;
-        } else if constexpr (Cont == Continuity::volume) {
-          // The volume-weighted form reads a neighbour of another material only if that one
-          // is the denser: the gas or air beside a moving solid expands or compresses with
-          // it, but a stiff solid must not read the air's motion as its own strain.
-          if (!interface || rho_j > rho_i) drho += rho_i * m_j * inv_rho_j * v_dot_grad;
-          if (!interface || rho_i > rho_j) row[DRHO] += rho_j * m_i * inv_rho_i * v_dot_grad;
-        }
-        max_mu = std::max(max_mu, -mu);
-        row[MU] = std::max(row[MU], -mu);
-        count += 1.0;
-        row[COUNT] += 1.0;
+      }
+      double dv[3] = {}, sum_de = 0.0, sum_drho = 0.0, largest_mu = 0.0, count = 0.0;
+      for (int l = 0; l < L; ++l) {
+        dv[0] += dv0[l], dv[1] += dv1[l], dv[2] += dv2[l];
+        sum_de += de[l], sum_drho += drho[l], count += inside_count[l];
+        largest_mu = std::max(largest_mu, max_mu[l]);
       }
       for (int a = 0; a < D; ++a) P.dv_dt[i][a] = dv[a];
-      P.de_dt[i] = de;
-      P.drho_dt[i] = drho;
-      P.max_mu[i] = max_mu;
+      P.de_dt[i] = sum_de;
+      P.drho_dt[i] = sum_drho;
+      P.max_mu[i] = largest_mu;
       P.neighbour_count[i] = static_cast<int>(count);
-    }
-    // (the loop's implied barrier: every thread's share is in before it is added)
-#pragma omp for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) {
-      for (int a = 0; a < D; ++a) P.dv_dt[i][a] += scatter.sum(i, a);
-      P.de_dt[i] += scatter.sum(i, DE);
-      P.drho_dt[i] += scatter.sum(i, DRHO);
-      P.max_mu[i] = std::max(P.max_mu[i], scatter.max(i, MU));
-      P.neighbour_count[i] += static_cast<int>(scatter.sum(i, COUNT));
     }
   }
 }
 
 // Each combination of forms is its own compiled loop: no flags are tested per pair.
 template <int D, PressureGradient Form, Continuity Cont>
-void rates_for_continuity(Particles<D>& P, const NeighbourList& nl, const RateSettings& s,
+void rates_for_continuity(Particles<D>& P, const ClusterList& clusters, const RateSettings& s,
                           const Periodicity<D>& periodic) {
-  if (s.energy == EnergyEquation::eq10) rates<D, Form, Cont, EnergyEquation::eq10>(P, nl, s.alpha, s.beta, periodic);
-  else rates<D, Form, Cont, EnergyEquation::compatible>(P, nl, s.alpha, s.beta, periodic);
+  if (s.energy == EnergyEquation::eq10) rates<D, Form, Cont, EnergyEquation::eq10>(P, clusters, s.alpha, s.beta, periodic);
+  else rates<D, Form, Cont, EnergyEquation::compatible>(P, clusters, s.alpha, s.beta, periodic);
 }
 
 template <int D, PressureGradient Form>
-void rates_for_form(Particles<D>& P, const NeighbourList& nl, const RateSettings& s,
+void rates_for_form(Particles<D>& P, const ClusterList& clusters, const RateSettings& s,
                     const Periodicity<D>& periodic) {
   switch (s.continuity) {
-    case Continuity::eq10: return rates_for_continuity<D, Form, Continuity::eq10>(P, nl, s, periodic);
-    case Continuity::volume: return rates_for_continuity<D, Form, Continuity::volume>(P, nl, s, periodic);
-    case Continuity::summation: return rates_for_continuity<D, Form, Continuity::summation>(P, nl, s, periodic);
+    case Continuity::eq10: return rates_for_continuity<D, Form, Continuity::eq10>(P, clusters, s, periodic);
+    case Continuity::volume: return rates_for_continuity<D, Form, Continuity::volume>(P, clusters, s, periodic);
+    case Continuity::summation: return rates_for_continuity<D, Form, Continuity::summation>(P, clusters, s, periodic);
   }
 }
 
 }  // namespace
 
 template <int D>
-void compute_rates(Particles<D>& particles, const NeighbourList& neighbours,
+void compute_rates(Particles<D>& particles, const ClusterList& neighbours,
                    const RateSettings& settings, const Periodicity<D>& periodic) {
   if (settings.pressure_gradient == PressureGradient::eq9)
     rates_for_form<D, PressureGradient::eq9>(particles, neighbours, settings, periodic);
@@ -166,8 +173,8 @@ void compute_rates(Particles<D>& particles, const NeighbourList& neighbours,
     rates_for_form<D, PressureGradient::eq8>(particles, neighbours, settings, periodic);
 }
 
-template void compute_rates<1>(Particles<1>&, const NeighbourList&, const RateSettings&, const Periodicity<1>&);
-template void compute_rates<2>(Particles<2>&, const NeighbourList&, const RateSettings&, const Periodicity<2>&);
-template void compute_rates<3>(Particles<3>&, const NeighbourList&, const RateSettings&, const Periodicity<3>&);
+template void compute_rates<1>(Particles<1>&, const ClusterList&, const RateSettings&, const Periodicity<1>&);
+template void compute_rates<2>(Particles<2>&, const ClusterList&, const RateSettings&, const Periodicity<2>&);
+template void compute_rates<3>(Particles<3>&, const ClusterList&, const RateSettings&, const Periodicity<3>&);
 
 }  // namespace stresswave::sim

@@ -3,62 +3,55 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "pair_scatter.hpp"
+#include "cluster_lanes.hpp"
 #include "stresswave/sim/kernel.hpp"
 
 namespace stresswave::sim {
 
-// Over a half list: each pair's W_ij serves both particles. The pair loop has no branch: W
-// vanishes beyond its support by itself, and a test per pair would be mispredicted for the
-// list's skin.
+// Particle i against each neighbouring cluster, the cluster's eight particles in the vector
+// lanes (cluster_list.hpp). No branch and no mask: W vanishes beyond its support by itself,
+// and i's own cluster gives the self term m_i W(0, h_i).
 template <int D>
-void summation_density(Particles<D>& P, const NeighbourList& nl, const Periodicity<D>& periodic) {
-  if (nl.kind != ListKind::half) throw std::logic_error("summation_density needs a half neighbour list");
+void summation_density(Particles<D>& P, const ClusterList& clusters, const Periodicity<D>& periodic) {
   using Kernel = CubicSpline<D>;
+  constexpr int L = ClusterList::size;
   const std::size_t n = P.size();
-  // Work arrays kept between calls; bound to references here because inside the parallel
-  // region a thread_local name would mean each worker's own (empty) copy.
-  thread_local PairScatter scatter_kept;
-  thread_local std::vector<double> own_kept;
-  PairScatter& scatter = scatter_kept;
-  std::vector<double>& own = own_kept;
-  scatter.prepare(n, 1);
-  own.resize(n);
-  const double* x = P.x.data()->data();
-  const double *h = P.h.data(), *m = P.m.data();
-  const std::uint32_t* index = nl.index.data();
+  if (clusters.particles() != n) throw std::logic_error("summation_density: the cluster list is of another particle set");
+  thread_local std::vector<double> x_kept[D], h_kept, m_kept;  // bound outside the parallel region
+  std::vector<double>(&x_j)[D] = x_kept;
+  lane_axes(clusters, P.x, far_away, x_j);
+  lane_copy(clusters, P.h.data(), 1.0, h_kept);
+  lane_copy(clusters, P.m.data(), 0.0, m_kept);
+  const double *h = h_kept.data(), *m = m_kept.data();
   double length[D];
   for (int a = 0; a < D; ++a) length[a] = periodic.length[a];
-#pragma omp parallel num_threads(scatter.threads())
-  {
-    double* theirs = scatter.mine();
-#pragma omp for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) {
-      const double h_i = h[i], m_i = m[i];
-      double x_i[D];
-      for (int a = 0; a < D; ++a) x_i[a] = x[D * i + a];
-      double rho = m_i * Kernel::value(0.0, h_i);
-      for (std::size_t s = nl.offset[i]; s < nl.offset[i + 1]; ++s) {
-        const std::size_t j = index[s];
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    double x_i[D];
+    for (int a = 0; a < D; ++a) x_i[a] = P.x[i][a];
+    const double h_i = P.h[i];
+    double rho[L] = {};
+    for (std::size_t s = clusters.offset[i]; s < clusters.offset[i + 1]; ++s) {
+      const std::size_t first = static_cast<std::size_t>(L) * clusters.index[s];
+#pragma omp simd
+      for (int l = 0; l < L; ++l) {
+        const std::size_t j = first + l;
         double r2 = 0.0;
         for (int a = 0; a < D; ++a) {
-          const double d = Periodicity<D>::wrap_component(x_i[a] - x[D * j + a], length[a]);
+          const double d = Periodicity<D>::wrap_component(x_i[a] - x_j[a][j], length[a]);
           r2 += d * d;
         }
-        const double w = Kernel::value(std::sqrt(r2), 0.5 * (h_i + h[j]));
-        rho += m[j] * w;
-        theirs[j] += m_i * w;
+        rho[l] += m[j] * Kernel::value(std::sqrt(r2), 0.5 * (h_i + h[j]));
       }
-      own[i] = rho;
     }
-#pragma omp for schedule(static)
-    for (std::size_t i = 0; i < n; ++i)
-      if (!P.fixed[i]) P.rho[i] = own[i] + scatter.sum(i, 0);
+    double sum = 0.0;
+    for (int l = 0; l < L; ++l) sum += rho[l];
+    if (!P.fixed[i]) P.rho[i] = sum;
   }
 }
 
-template void summation_density<1>(Particles<1>&, const NeighbourList&, const Periodicity<1>&);
-template void summation_density<2>(Particles<2>&, const NeighbourList&, const Periodicity<2>&);
-template void summation_density<3>(Particles<3>&, const NeighbourList&, const Periodicity<3>&);
+template void summation_density<1>(Particles<1>&, const ClusterList&, const Periodicity<1>&);
+template void summation_density<2>(Particles<2>&, const ClusterList&, const Periodicity<2>&);
+template void summation_density<3>(Particles<3>&, const ClusterList&, const Periodicity<3>&);
 
 }  // namespace stresswave::sim

@@ -8,6 +8,7 @@
 #include <cstddef>
 #include <vector>
 
+#include "stresswave/sim/cluster_list.hpp"
 #include "stresswave/sim/neighbour_list.hpp"
 #include "stresswave/sim/scene.hpp"
 
@@ -25,13 +26,15 @@ class NeighbourCache {
   // is asked about later; the rest, mirror ghosts, follow them).
   void build(const std::vector<Vec<D>>& x, const std::vector<double>& h, std::size_t n_tracked,
              const Periodicity<D>& periodic);
-  const NeighbourList& list() const { return list_; }
+  const ClusterList& clusters() const { return clusters_; }
   long builds() const { return builds_; }
 
  private:
   double skin_;
   NeighbourSearch search_;
-  NeighbourList list_;
+  ClusterBoxes<D> boxes_;
+  NeighbourList box_pairs_;
+  ClusterList clusters_;
   std::vector<Vec<D>> x_built_;
   std::vector<double> h_built_, widened_;
   long builds_ = 0;

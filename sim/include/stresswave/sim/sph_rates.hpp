@@ -1,7 +1,7 @@
 #pragma once
 // The SPH right-hand sides of the Euler equations (the paper's Eq. 10): density, velocity and
 // energy rates of every particle from its neighbours, with Monaghan's artificial viscosity.
-#include "stresswave/sim/neighbour_list.hpp"
+#include "stresswave/sim/cluster_list.hpp"
 #include "stresswave/sim/particles.hpp"
 #include "stresswave/sim/scene.hpp"
 
@@ -18,7 +18,7 @@ struct RateSettings {
 // Fills dv_dt, drho_dt, de_dt and max_mu of every particle (fixed ones too: their rates are
 // what the moving particles push into them, used to account for the boundary's work).
 template <int D>
-void compute_rates(Particles<D>& particles, const NeighbourList& neighbours,
+void compute_rates(Particles<D>& particles, const ClusterList& clusters,
                    const RateSettings& settings, const Periodicity<D>& periodic);
 
 }  // namespace stresswave::sim

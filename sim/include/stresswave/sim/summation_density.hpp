@@ -3,12 +3,12 @@
 // integrating a continuity equation. Exact for any particle arrangement within one material
 // (it sees a particle's neighbours leave: strong expansions, the hot core of a blast), but it
 // smears a density jump between materials over a kernel, so multi-material scenes integrate.
-#include "stresswave/sim/neighbour_list.hpp"
+#include "stresswave/sim/cluster_list.hpp"
 #include "stresswave/sim/particles.hpp"
 
 namespace stresswave::sim {
 
 template <int D>
-void summation_density(Particles<D>& particles, const NeighbourList& neighbours, const Periodicity<D>& periodic);
+void summation_density(Particles<D>& particles, const ClusterList& clusters, const Periodicity<D>& periodic);
 
 }  // namespace stresswave::sim

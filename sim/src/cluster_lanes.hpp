@@ -1,0 +1,34 @@
+#pragma once
+// The second particles of the pair loops, cluster by cluster (cluster_list.hpp): copies of the
+// fields the loops read, one contiguous array per field and axis, in the clusters' lanes. An
+// empty lane holds a particle far beyond every support, at rest and with no mass: every pair
+// with it is zero, so that no lane needs a mask.
+#include <cstddef>
+#include <vector>
+
+#include "stresswave/sim/cluster_list.hpp"
+#include "stresswave/sim/vector.hpp"
+
+namespace stresswave::sim {
+
+inline constexpr double far_away = 1e30;  // an empty lane's coordinates
+
+// to[lane] = from[the lane's particle], or `empty` in an empty lane.
+template <typename T>
+void lane_copy(const ClusterList& clusters, const T* from, double empty, std::vector<double>& to) {
+  to.resize(clusters.lane.size());
+#pragma omp parallel for schedule(static)
+  for (std::size_t k = 0; k < to.size(); ++k)
+    to[k] = clusters.lane[k] == ClusterList::none ? empty : static_cast<double>(from[clusters.lane[k]]);
+}
+
+// One array per axis of a vector field (positions, velocities).
+template <int D>
+void lane_axes(const ClusterList& clusters, const std::vector<Vec<D>>& from, double empty, std::vector<double> (&to)[D]) {
+  for (int a = 0; a < D; ++a) to[a].resize(clusters.lane.size());
+#pragma omp parallel for schedule(static)
+  for (std::size_t k = 0; k < clusters.lane.size(); ++k)
+    for (int a = 0; a < D; ++a) to[a][k] = clusters.lane[k] == ClusterList::none ? empty : from[clusters.lane[k]][a];
+}
+
+}  // namespace stresswave::sim
