@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "cluster_lanes.hpp"
+
 namespace stresswave::sim {
 
 template <int D>
@@ -63,11 +65,10 @@ void cluster_neighbours(const std::vector<Vec<D>>& x, const std::vector<double>&
                         const ClusterBoxes<D>& boxes, const NeighbourList& box_pairs, ClusterList& out) {
   if (box_pairs.kind != ListKind::full) throw std::logic_error("cluster_neighbours needs a full list of the boxes");
   const std::size_t n = x.size(), clusters = boxes.centre.size();
-  // The candidates of cluster I's particles: I and its box neighbours, in increasing order,
-  // each with its box, one array per field and axis (the test below is vectorised).
+  // The candidates of cluster I's particles: I and its box neighbours, in increasing order.
   thread_local std::vector<std::uint32_t> candidates_kept;
-  thread_local std::vector<double> centre_kept[D], half_width_kept[D], h_max_kept;
   thread_local std::vector<std::size_t> candidate_offset_kept, upper_offset_kept;
+  thread_local std::vector<double> lane_x_kept[D], lane_h_kept;
   std::vector<std::uint32_t>& candidates = candidates_kept;
   std::vector<std::size_t>&candidate_offset = candidate_offset_kept, &upper_offset = upper_offset_kept;
   candidates.clear();
@@ -80,14 +81,12 @@ void cluster_neighbours(const std::vector<Vec<D>>& x, const std::vector<double>&
     std::sort(candidates.begin() + static_cast<std::ptrdiff_t>(begin), candidates.end());
     candidate_offset[I + 1] = candidates.size();
   }
-  const std::size_t total = candidates.size();
-  for (int a = 0; a < D; ++a) centre_kept[a].resize(total), half_width_kept[a].resize(total);
-  h_max_kept.resize(total);
-  for (std::size_t s = 0; s < total; ++s) {
-    for (int a = 0; a < D; ++a)
-      centre_kept[a][s] = boxes.centre[candidates[s]][a], half_width_kept[a][s] = boxes.half_width[candidates[s]][a];
-    h_max_kept[s] = boxes.h_max[candidates[s]];
-  }
+  // The candidates' particles in their lanes (cluster_lanes.hpp), tested eight at a time.
+  lane_axes(out, x, far_away, lane_x_kept);
+  lane_copy(out, h.data(), 0.0, lane_h_kept);
+  const double* lane_h = lane_h_kept.data();
+  const double* lane_x[D];
+  for (int a = 0; a < D; ++a) lane_x[a] = lane_x_kept[a].data();
   // Each particle writes its kept clusters into a stretch as long as its candidates (so that
   // threads never share a place), then the stretches are closed up in order.
   upper_offset.assign(n + 1, 0);
@@ -95,37 +94,30 @@ void cluster_neighbours(const std::vector<Vec<D>>& x, const std::vector<double>&
     upper_offset[i + 1] = upper_offset[i] + candidate_offset[out.home[i] + 1] - candidate_offset[out.home[i]];
   out.index.resize(upper_offset[n]);
   out.offset.assign(n + 1, 0);
-  const double* h_max = h_max_kept.data();
-  const double *centre[D], *half_width[D];
-  for (int a = 0; a < D; ++a) centre[a] = centre_kept[a].data(), half_width[a] = half_width_kept[a].data();
-#pragma omp parallel
-  {
-    std::vector<char> keep;
-#pragma omp for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) {
-      const std::size_t begin = candidate_offset[out.home[i]], count = candidate_offset[out.home[i] + 1] - begin;
-      keep.resize(count);
-      double x_i[D];
-      for (int a = 0; a < D; ++a) x_i[a] = x[i][a];
-      const double h_i = h[i];
-      // Whether the candidate's box comes closer to particle i than h_i + h_max (its own
-      // cluster always does: the self term of the sums).
-#pragma omp simd
-      for (std::size_t k = 0; k < count; ++k) {
-        double gap2 = 0.0;
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    double x_i[D];
+    for (int a = 0; a < D; ++a) x_i[a] = x[i][a];
+    const double h_i = h[i];
+    std::size_t slot = upper_offset[i];
+    for (std::size_t s = candidate_offset[out.home[i]]; s < candidate_offset[out.home[i] + 1]; ++s) {
+      // Whether some particle of the candidate is within h_i + h_j (i's own cluster always
+      // is: i itself, the self term of the sums).
+      const std::size_t first = static_cast<std::size_t>(ClusterList::size) * candidates[s];
+      double near = 0.0;
+#pragma omp simd reduction(max : near)
+      for (int l = 0; l < ClusterList::size; ++l) {
+        double r2 = 0.0;
         for (int a = 0; a < D; ++a) {
-          const double d = std::abs(Periodicity<D>::wrap_component(x_i[a] - centre[a][begin + k], periodic.length[a]));
-          const double gap = std::max(d - half_width[a][begin + k], 0.0);
-          gap2 += gap * gap;
+          const double d = Periodicity<D>::wrap_component(x_i[a] - lane_x[a][first + l], periodic.length[a]);
+          r2 += d * d;
         }
-        const double limit = h_i + h_max[begin + k];
-        keep[k] = gap2 < limit * limit;
+        const double limit = h_i + lane_h[first + l];
+        near = std::max(near, r2 < limit * limit ? 1.0 : 0.0);
       }
-      std::size_t slot = upper_offset[i];
-      for (std::size_t k = 0; k < count; ++k)
-        if (keep[k]) out.index[slot++] = candidates[begin + k];
-      out.offset[i + 1] = slot - upper_offset[i];
+      if (near > 0.0) out.index[slot++] = candidates[s];
     }
+    out.offset[i + 1] = slot - upper_offset[i];
   }
   std::size_t closed = 0;
   for (std::size_t i = 0; i < n; ++i) {
