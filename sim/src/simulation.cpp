@@ -48,7 +48,7 @@ class Solver {
     if (P_.size() > 0) reorder(P_, morton_order(P_.x, 2.0 * *std::min_element(P_.h.begin(), P_.h.end())));
     for (int a = 0; a < D; ++a)
       if (a < static_cast<int>(scene.periodic.size()) && scene.periodic[a])
-        periodic_.length[a] = scene.domain_upper[a] - scene.domain_lower[a];
+        periodic_.length[a] = scene.domain_upper[a] - scene.domain_lower[a], periodic_.lower[a] = scene.domain_lower[a];
     rates_.pressure_gradient = scene.sph.pressure_gradient;
     rates_.continuity = scene.sph.continuity;
     rates_.energy = scene.sph.energy;

@@ -55,6 +55,7 @@ void rates(Particles<D>& P, const ClusterList& clusters, double alpha, double be
   const double* material = material_kept.data();
   const double *x0 = x_j[0].data(), *x1 = x_j[D > 1 ? 1 : 0].data(), *x2 = x_j[D > 2 ? 2 : 0].data();
   const double *v0 = v_j[0].data(), *v1 = v_j[D > 1 ? 1 : 0].data(), *v2 = v_j[D > 2 ? 2 : 0].data();
+  const double reach = Kernel::support * *std::max_element(P.h.begin(), P.h.end());
   const double L0 = periodic.length[0], L1 = D > 1 ? periodic.length[D > 1 ? 1 : 0] : 0.0,
                L2 = D > 2 ? periodic.length[D > 2 ? 2 : 0] : 0.0;
 #pragma omp parallel
@@ -75,6 +76,9 @@ void rates(Particles<D>& P, const ClusterList& clusters, double alpha, double be
       const double material_i = P.material[i];
       // Per lane; summed over the lanes at the end.
       double dv0[L] = {}, dv1[L] = {}, dv2[L] = {}, drho[L] = {}, de[L] = {}, max_mu[L] = {}, inside_count[L] = {};
+      // A particle farther than a support from every periodic face has all its pairs within
+      // the support without the wrap: its loop leaves the wrap out.
+      const auto pairs = [&]<bool Wrap>() {
       for (std::size_t s = clusters.offset[i]; s < clusters.offset[i + 1]; ++s) {
         const std::size_t first = static_cast<std::size_t>(L) * clusters.index[s];
 #pragma omp simd
@@ -82,9 +86,9 @@ void rates(Particles<D>& P, const ClusterList& clusters, double alpha, double be
           const std::size_t j = first + l;
           // The axes written out, a scalar each: the compiler does not vectorise the lanes
           // over an array indexed by the axis.
-          const double dx0 = Periodicity<D>::wrap_component(x_i0 - x0[j], L0);
-          const double dx1 = D > 1 ? Periodicity<D>::wrap_component(x_i1 - x1[j], L1) : 0.0;
-          const double dx2 = D > 2 ? Periodicity<D>::wrap_component(x_i2 - x2[j], L2) : 0.0;
+          const double dx0 = Wrap ? Periodicity<D>::wrap_component(x_i0 - x0[j], L0) : x_i0 - x0[j];
+          const double dx1 = D < 2 ? 0.0 : Wrap ? Periodicity<D>::wrap_component(x_i1 - x1[j], L1) : x_i1 - x1[j];
+          const double dx2 = D < 3 ? 0.0 : Wrap ? Periodicity<D>::wrap_component(x_i2 - x2[j], L2) : x_i2 - x2[j];
           const double r2 = dx0 * dx0 + dx1 * dx1 + dx2 * dx2;
           const double vr = (v_i0 - v0[j]) * dx0 + (D > 1 ? (v_i1 - v1[j]) * dx1 : 0.0) +
                             (D > 2 ? (v_i2 - v2[j]) * dx2 : 0.0);
@@ -129,6 +133,9 @@ void rates(Particles<D>& P, const ClusterList& clusters, double alpha, double be
           inside_count[l] += inside;
         }
       }
+      };
+      if (periodic.near_face(P.x[i], reach)) pairs.template operator()<true>();
+      else pairs.template operator()<false>();
       double dv[3] = {}, sum_de = 0.0, sum_drho = 0.0, largest_mu = 0.0, count = 0.0;
       for (int l = 0; l < L; ++l) {
         dv[0] += dv0[l], dv[1] += dv1[l], dv[2] += dv2[l];

@@ -1,5 +1,6 @@
 #include "stresswave/sim/summation_density.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -23,27 +24,33 @@ void summation_density(Particles<D>& P, const ClusterList& clusters, const Perio
   lane_copy(clusters, P.h.data(), 1.0, h_kept);
   lane_copy(clusters, P.m.data(), 0.0, m_kept);
   const double *h = h_kept.data(), *m = m_kept.data();
-  double length[D];
-  for (int a = 0; a < D; ++a) length[a] = periodic.length[a];
+  const double *x0 = x_j[0].data(), *x1 = x_j[D > 1 ? 1 : 0].data(), *x2 = x_j[D > 2 ? 2 : 0].data();
+  const double L0 = periodic.length[0], L1 = periodic.length[D > 1 ? 1 : 0], L2 = periodic.length[D > 2 ? 2 : 0];
+  const double reach = Kernel::support * *std::max_element(P.h.begin(), P.h.end());
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
-    double x_i[D];
+    double x_i[3] = {};
     for (int a = 0; a < D; ++a) x_i[a] = P.x[i][a];
-    const double h_i = P.h[i];
+    const double x_i0 = x_i[0], x_i1 = x_i[1], x_i2 = x_i[2], h_i = P.h[i];
     double rho[L] = {};
-    for (std::size_t s = clusters.offset[i]; s < clusters.offset[i + 1]; ++s) {
-      const std::size_t first = static_cast<std::size_t>(L) * clusters.index[s];
+    // A particle farther than a support from every periodic face has all its pairs within
+    // the support without the wrap: its loop leaves the wrap out.
+    const auto pairs = [&]<bool Wrap>() {
+      for (std::size_t s = clusters.offset[i]; s < clusters.offset[i + 1]; ++s) {
+        const std::size_t first = static_cast<std::size_t>(L) * clusters.index[s];
 #pragma omp simd
-      for (int l = 0; l < L; ++l) {
-        const std::size_t j = first + l;
-        double r2 = 0.0;
-        for (int a = 0; a < D; ++a) {
-          const double d = Periodicity<D>::wrap_component(x_i[a] - x_j[a][j], length[a]);
-          r2 += d * d;
+        for (int l = 0; l < L; ++l) {
+          const std::size_t j = first + l;
+          // (the axes written out: the compiler does not vectorise the lanes over a loop on them)
+          const double d0 = Wrap ? Periodicity<D>::wrap_component(x_i0 - x0[j], L0) : x_i0 - x0[j];
+          const double d1 = D < 2 ? 0.0 : Wrap ? Periodicity<D>::wrap_component(x_i1 - x1[j], L1) : x_i1 - x1[j];
+          const double d2 = D < 3 ? 0.0 : Wrap ? Periodicity<D>::wrap_component(x_i2 - x2[j], L2) : x_i2 - x2[j];
+          rho[l] += m[j] * Kernel::value(std::sqrt(d0 * d0 + d1 * d1 + d2 * d2), 0.5 * (h_i + h[j]));
         }
-        rho[l] += m[j] * Kernel::value(std::sqrt(r2), 0.5 * (h_i + h[j]));
       }
-    }
+    };
+    if (periodic.near_face(P.x[i], reach)) pairs.template operator()<true>();
+    else pairs.template operator()<false>();
     double sum = 0.0;
     for (int l = 0; l < L; ++l) sum += rho[l];
     if (!P.fixed[i]) P.rho[i] = sum;

@@ -25,6 +25,14 @@ struct NeighbourList {
 template <int D>
 struct Periodicity {
   Vec<D> length = Vec<D>::Zero();  // zero on axes that are not periodic
+  Vec<D> lower = Vec<D>::Zero();   // where the period starts: particles stay in [lower, lower + length)
+  // Whether a particle at x is within `reach` of a periodic face: only then can a pair of it
+  // within that reach need the wrap.
+  bool near_face(const Vec<D>& x, double reach) const {
+    for (int k = 0; k < D; ++k)
+      if (length[k] > 0.0 && (x[k] - lower[k] < reach || lower[k] + length[k] - x[k] < reach)) return true;
+    return false;
+  }
   // The nearest image of a separation of two particles inside the domain (|dx| < length).
   Vec<D> wrap(Vec<D> dx) const {
     for (int k = 0; k < D; ++k) dx[k] = wrap_component(dx[k], length[k]);
