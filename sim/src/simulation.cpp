@@ -126,13 +126,11 @@ class Solver {
     for (std::size_t i = 0; i < n; ++i) {
       if (P_.fixed[i]) continue;
       P_.x[i] += dt * P_.v[i];
-      for (int a = 0; a < D; ++a)
-        if (periodic_.length[a] > 0.0) {
-          const double lo = scene_.domain_lower[a];
-          P_.x[i][a] = lo + std::fmod(std::fmod(P_.x[i][a] - lo, periodic_.length[a]) + periodic_.length[a],
-                                      periodic_.length[a]);
-        }
-    }    if constexpr (D == 2)
+      for (int a = 0; a < D; ++a)  // back into the period (floor: a vector instruction, fmod is a call)
+        if (periodic_.length[a] > 0.0)
+          P_.x[i][a] -= periodic_.length[a] * std::floor((P_.x[i][a] - periodic_.lower[a]) / periodic_.length[a]);
+    }
+    if constexpr (D == 2)
       if (mirror_) mirror_->reflect(P_);
   }
   // One kick-drift-kick leapfrog step; forces at the new positions use the state predicted
