@@ -92,7 +92,10 @@ class Solver {
     }
     update_pressure_and_sound_speed(S, scene_.materials);
     compute_rates(S, neighbours_.clusters(), rates_, periodic_);
-    pair_evaluations_ += std::accumulate(S.neighbour_count.begin(), S.neighbour_count.begin() + static_cast<std::ptrdiff_t>(P_.size()), 0.0);
+    double pairs = 0.0;
+#pragma omp parallel for schedule(static) reduction(+ : pairs)
+    for (std::size_t i = 0; i < P_.size(); ++i) pairs += S.neighbour_count[i];
+    pair_evaluations_ += pairs;
     if constexpr (D == 2) {
       if (mirror_) {
         mirror_->take_pressure(P_);
@@ -138,28 +141,37 @@ class Solver {
   void step(double dt) {
     kick(0.5 * dt);
     drift(dt);
-    v_half_ = P_.v;  // kept in members: copied, never reallocated, each step
-    e_half_ = P_.e;
-    rho_half_ = P_.rho;
     predict(0.5 * dt);
     if (scene_.sph.smoothing == Smoothing::eq7) update_smoothing_length(P_);
     if (scene_.sph.smoothing == Smoothing::density) update_smoothing_length_from_density(P_, scene_.sph.h_factor);
     find_neighbours();
     evaluate_rates();
-    P_.v = v_half_;
-    P_.e = e_half_;
-    if (rates_.continuity != Continuity::summation) P_.rho = rho_half_;  // else rho is the new sum
+    restore_half_step();
     kick(0.5 * dt);
     update_pressure_and_sound_speed(P_, scene_.materials);
   }
+  // The state half a step on with the old rates, for the new rates; the half-step state is
+  // kept (in members: never reallocated) for the second kick.
   void predict(double half_dt) {
     const std::size_t n = P_.size();
+    v_half_.resize(n);
+    e_half_.resize(n);
+    rho_half_.resize(n);
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
+      v_half_[i] = P_.v[i], e_half_[i] = P_.e[i], rho_half_[i] = P_.rho[i];
       if (P_.fixed[i]) continue;
       P_.v[i] += half_dt * P_.dv_dt[i];
       P_.e[i] += half_dt * P_.de_dt[i];
       P_.rho[i] += half_dt * P_.drho_dt[i];
+    }
+  }
+  void restore_half_step() {
+    const bool summed = rates_.continuity == Continuity::summation;  // then rho is the new sum
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < P_.size(); ++i) {
+      P_.v[i] = v_half_[i], P_.e[i] = e_half_[i];
+      if (!summed) P_.rho[i] = rho_half_[i];
     }
   }
   Totals<D> totals() const {
