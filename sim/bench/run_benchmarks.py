@@ -6,7 +6,8 @@ SPH shock-tube example, 50,200 particles, 400 steps) and on the paper's scene (1
 each with 1 and 2 threads; then the shock tube from 10k to 1M particles (the periodic strip made
 wider) with 2 threads, where the time per step is the difference of a 30-step and a 10-step run
 divided by 20 (set-up and the first neighbour build cancel); then, back to back, LAMMPS with
-2 MPI ranks on the same problem (../shared/bench/lammps_sph_shocktube.sh, when present).
+2 MPI ranks on the same problem (../shared/bench/lammps_sph_shocktube.sh, when present), once
+before stresswave's runs and once after; the ratio is taken against the faster of the two.
 Writes OUT/bench.json and OUT/time_per_step.png (log-log, against N and N log N), and prints a
 summary. Takes about 10 minutes on a 2-core machine (longer the first time LAMMPS is built).
 
@@ -84,6 +85,10 @@ def main():
     a = ap.parse_args()
     os.makedirs(a.out, exist_ok=True)
     result = {"machine_cores": os.cpu_count(), "runs": {}, "scaling": [], "lammps": None}
+    have_lammps = os.path.exists(a.lammps)
+    if have_lammps:  # once before stresswave's runs and once after, so a drift of the machine shows
+        log("LAMMPS SPH shock tube, 50,000 particles, 400 steps, 2 MPI ranks (before)")
+        result["lammps_before"] = run_lammps(a.lammps, 50000, 400, 2)
 
     for threads in (1, 2):
         log(f"bench shock tube, {threads} thread(s)")
@@ -102,11 +107,13 @@ def main():
         result["scaling"].append({"particles": long["particles"], "time_per_step_s": per_step,
                                   "neighbours_mean": long["neighbours_mean"]})
 
-    if os.path.exists(a.lammps):
-        log("LAMMPS SPH shock tube, 50,000 particles, 400 steps, 2 MPI ranks (back to back)")
+    if have_lammps:
+        log("LAMMPS SPH shock tube, 50,000 particles, 400 steps, 2 MPI ranks (after)")
         result["lammps"] = run_lammps(a.lammps, 50000, 400, 2)
         ours = result["runs"]["bench_shocktube_2t"]["particle_steps_per_s"]
-        result["ratio_to_lammps"] = ours / result["lammps"]["particle_steps_per_s"]
+        # Against the faster of LAMMPS's two runs: the ratio is not flattered by a slow one.
+        best = max(result["lammps"]["particle_steps_per_s"], result["lammps_before"]["particle_steps_per_s"])
+        result["ratio_to_lammps"] = ours / best
     else:
         log(f"no LAMMPS script at {a.lammps}: the peer is not measured")
 
@@ -121,8 +128,10 @@ def main():
         print(f"scaling N={s['particles']:>8}  {1e3 * s['time_per_step_s']:.2f} ms per step")
     if result["lammps"]:
         l = result["lammps"]
-        print(f"LAMMPS 2 ranks N={l['particles']}  {l['particle_steps_per_s']:.3e} particle-steps/s  "
-              f"(loop {l['loop_s']:.1f} s)  ratio stresswave/LAMMPS = {result['ratio_to_lammps']:.2f}")
+        b = result["lammps_before"]
+        print(f"LAMMPS 2 ranks N={l['particles']}  {b['particle_steps_per_s']:.3e} (before) and "
+              f"{l['particle_steps_per_s']:.3e} (after) particle-steps/s  (loops {b['loop_s']:.1f} and "
+              f"{l['loop_s']:.1f} s)  ratio stresswave/LAMMPS = {result['ratio_to_lammps']:.2f} (against the faster)")
     print(os.path.join(a.out, "bench.json"))
 
 
