@@ -61,7 +61,7 @@ void BM_KernelDerivative(benchmark::State& state) {
 // particle. items_per_second counts particles.
 void BM_NeighbourSearch(benchmark::State& state) {
   const auto P = lattice(static_cast<std::size_t>(state.range(0)));
-  NeighbourCache<2> cache(0.0, NeighbourSearch::cell_list);
+  NeighbourCache<2> cache(0.0, state.range(1) ? NeighbourSearch::tree : NeighbourSearch::cell_list);
   cache.build(P.x, P.h, P.size(), {});  // first touch of the memory, untimed
   for (auto _ : state) {
     cache.build(P.x, P.h, P.size(), {});
@@ -104,7 +104,9 @@ void BM_ForcePass(benchmark::State& state) {
 }  // namespace
 
 BENCHMARK(BM_KernelDerivative);
-BENCHMARK(BM_NeighbourSearch)->Arg(100)->Arg(224)->Arg(1000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_NeighbourSearch)
+    ->ArgsProduct({{100, 224, 1000}, {0, 1}})  // lattice side; cell list (0) or tree (1)
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SummationDensity)->Arg(100)->Arg(224)->Arg(1000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ForcePass)->Arg(100)->Arg(224)->Arg(1000)->Unit(benchmark::kMillisecond);
 

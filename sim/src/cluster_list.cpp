@@ -65,7 +65,8 @@ void cluster_neighbours(const std::vector<Vec<D>>& x, const std::vector<double>&
                         const ClusterBoxes<D>& boxes, const NeighbourList& box_pairs, ClusterList& out) {
   if (box_pairs.kind != ListKind::full) throw std::logic_error("cluster_neighbours needs a full list of the boxes");
   const std::size_t n = x.size(), clusters = boxes.centre.size();
-  // The candidates of cluster I's particles: I and its box neighbours, in increasing order.
+  // The candidates of cluster I's particles: I and its box neighbours, in the search's order
+  // (sorting them measured slower and gained the pair loops nothing).
   thread_local std::vector<std::uint32_t> candidates_kept;
   thread_local std::vector<std::size_t> candidate_offset_kept, upper_offset_kept;
   thread_local std::vector<double> lane_x_kept[D], lane_h_kept;
@@ -78,7 +79,6 @@ void cluster_neighbours(const std::vector<Vec<D>>& x, const std::vector<double>&
     candidates.push_back(static_cast<std::uint32_t>(I));
     candidates.insert(candidates.end(), box_pairs.index.begin() + static_cast<std::ptrdiff_t>(box_pairs.offset[I]),
                       box_pairs.index.begin() + static_cast<std::ptrdiff_t>(box_pairs.offset[I + 1]));
-    std::sort(candidates.begin() + static_cast<std::ptrdiff_t>(begin), candidates.end());
     candidate_offset[I + 1] = candidates.size();
   }
   // The candidates' particles in their lanes (cluster_lanes.hpp), tested eight at a time.

@@ -1,6 +1,6 @@
 // The solver's neighbour clusters (cluster_list.hpp, built by NeighbourCache with either search):
 // every particle's clusters hold every neighbour of it (r < h_i + h_j, against the brute-force
-// pairs) and its own cluster, once each and in increasing order; the lanes hold every particle
+// pairs) and its own cluster, once each; the lanes hold every particle
 // once, in order; no cluster spans more than 4 h on an axis. With smoothing lengths spread
 // over a factor of 10, in the solver's Morton order, and with a periodic axis.
 #include <gtest/gtest.h>
@@ -62,9 +62,10 @@ void check_clusters(std::size_t n, double h_spread, bool periodic_first_axis, Ne
   const NeighbourList truth = brute_force_neighbours<D>(xs, hs, periodic);
   std::size_t pairs = 0, lanes = 0;
   for (std::size_t i = 0; i < n; ++i) {
-    const auto begin = c.index.begin() + static_cast<std::ptrdiff_t>(c.offset[i]);
-    const auto end = c.index.begin() + static_cast<std::ptrdiff_t>(c.offset[i + 1]);
-    ASSERT_TRUE(std::is_sorted(begin, end)) << "particle " << i;
+    std::vector<std::uint32_t> mine(c.index.begin() + static_cast<std::ptrdiff_t>(c.offset[i]),
+                                    c.index.begin() + static_cast<std::ptrdiff_t>(c.offset[i + 1]));
+    std::sort(mine.begin(), mine.end());
+    const auto begin = mine.begin(), end = mine.end();
     ASSERT_EQ(std::adjacent_find(begin, end), end) << "a cluster twice, particle " << i;
     ASSERT_TRUE(std::binary_search(begin, end, c.home[i])) << "own cluster missing, particle " << i;
     for (std::size_t s = truth.offset[i]; s < truth.offset[i + 1]; ++s)

@@ -52,8 +52,8 @@ template <int D>
 void cluster_boxes(const std::vector<Vec<D>>& x, const std::vector<double>& h, const ClusterList& clusters,
                    ClusterBoxes<D>& out);
 
-// Each particle's clusters within reach (|x_i - x_j| < h_i + h_j is possible), in increasing
-// order, from the full neighbour list of the box centres with their reach; into the formed
+// Each particle's clusters within reach (some particle j of it has |x_i - x_j| < h_i + h_j),
+// each once, from the full neighbour list of the box centres with their reach; into the formed
 // clusters' list.
 template <int D>
 void cluster_neighbours(const std::vector<Vec<D>>& x, const std::vector<double>& h, const Periodicity<D>& periodic,
