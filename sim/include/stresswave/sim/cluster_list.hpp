@@ -1,17 +1,17 @@
 #pragma once
 // Neighbour clusters: the particles, in their spatial (Morton) order, taken up to eight at a
-// time into compact clusters, and for each particle i the clusters that may hold a neighbour
-// of it, its own included. The
-// pair loops take particle i against a whole cluster at once, the cluster's eight particles
-// in the vector lanes: every load is contiguous, nothing is gathered or scattered, and each
-// particle's sums are written by one thread only. The lanes beyond the kernel's support count
-// for nothing; they cost less than a particle-by-particle loop loses on gathers and scatters.
+// time into compact clusters, and for each particle i the clusters that hold a neighbour of it
+// within the (skin-widened) reach, its own included. The pair loops take particle i against a
+// whole cluster at once, the cluster's eight particles in the vector lanes: every load is
+// contiguous, nothing is gathered or scattered, and each particle's sums are written by one
+// thread only. The lanes beyond the kernel's support count for nothing; they cost less than a
+// particle-by-particle loop loses on gathers and scatters.
 //
 // The search runs on the clusters' boxes: a cluster is a point at its box's centre with the
 // reach of its largest h plus the box's half-diagonal, so that the neighbour search of those
 // points (cell list or tree, as for particles) finds every pair of clusters that can hold a
-// pair of neighbours; each particle then keeps the clusters whose box comes within its h plus
-// the cluster's largest h. Eight times fewer points and no per-particle pair tests.
+// pair of neighbours, among eight times fewer points; each particle then keeps those of its
+// cluster's candidates with a particle within reach, eight lanes at a time.
 #include <cstddef>
 #include <cstdint>
 #include <vector>
