@@ -55,7 +55,9 @@ void rates(Particles<D>& P, const ClusterList& clusters, double alpha, double be
   const double* material = material_kept.data();
   const double *x0 = x_j[0].data(), *x1 = x_j[D > 1 ? 1 : 0].data(), *x2 = x_j[D > 2 ? 2 : 0].data();
   const double *v0 = v_j[0].data(), *v1 = v_j[D > 1 ? 1 : 0].data(), *v2 = v_j[D > 2 ? 2 : 0].data();
-  const double reach = Kernel::support * *std::max_element(P.h.begin(), P.h.end());
+  const auto [h_min, h_max] = std::minmax_element(P.h.begin(), P.h.end());
+  const double reach = Kernel::support * *h_max;
+  const bool uniform_h = *h_min == *h_max;  // then h_ij = h: the kernel's 1/h is one per particle
   const double L0 = periodic.length[0], L1 = D > 1 ? periodic.length[D > 1 ? 1 : 0] : 0.0,
                L2 = D > 2 ? periodic.length[D > 2 ? 2 : 0] : 0.0;
 #pragma omp parallel
@@ -78,7 +80,7 @@ void rates(Particles<D>& P, const ClusterList& clusters, double alpha, double be
       double dv0[L] = {}, dv1[L] = {}, dv2[L] = {}, drho[L] = {}, de[L] = {}, max_mu[L] = {}, inside_count[L] = {};
       // A particle farther than a support from every periodic face has all its pairs within
       // the support without the wrap: its loop leaves the wrap out.
-      const auto pairs = [&]<bool Wrap>() {
+      const auto pairs = [&]<bool Wrap, bool Uniform>() {
       for (std::size_t s = clusters.offset[i]; s < clusters.offset[i + 1]; ++s) {
         const std::size_t first = static_cast<std::size_t>(L) * clusters.index[s];
 #pragma omp simd
@@ -92,7 +94,7 @@ void rates(Particles<D>& P, const ClusterList& clusters, double alpha, double be
           const double r2 = dx0 * dx0 + dx1 * dx1 + dx2 * dx2;
           const double vr = (v_i0 - v0[j]) * dx0 + (D > 1 ? (v_i1 - v1[j]) * dx1 : 0.0) +
                             (D > 2 ? (v_i2 - v2[j]) * dx2 : 0.0);
-          const double h_ij = 0.5 * (h_i + h[j]);
+          const double h_ij = Uniform ? h_i : 0.5 * (h_i + h[j]);
           // Pairs beyond the support give nothing (the kernel's gradient vanishes there; |mu|
           // and the count are masked); i itself and any coincident particle (r = 0) exert no
           // pair force.
@@ -134,8 +136,10 @@ void rates(Particles<D>& P, const ClusterList& clusters, double alpha, double be
         }
       }
       };
-      if (periodic.near_face(P.x[i], reach)) pairs.template operator()<true>();
-      else pairs.template operator()<false>();
+      if (periodic.near_face(P.x[i], reach))
+        uniform_h ? pairs.template operator()<true, true>() : pairs.template operator()<true, false>();
+      else
+        uniform_h ? pairs.template operator()<false, true>() : pairs.template operator()<false, false>();
       double dv[3] = {}, sum_de = 0.0, sum_drho = 0.0, largest_mu = 0.0, count = 0.0;
       for (int l = 0; l < L; ++l) {
         dv[0] += dv0[l], dv[1] += dv1[l], dv[2] += dv2[l];

@@ -26,7 +26,9 @@ void summation_density(Particles<D>& P, const ClusterList& clusters, const Perio
   const double *h = h_kept.data(), *m = m_kept.data();
   const double *x0 = x_j[0].data(), *x1 = x_j[D > 1 ? 1 : 0].data(), *x2 = x_j[D > 2 ? 2 : 0].data();
   const double L0 = periodic.length[0], L1 = periodic.length[D > 1 ? 1 : 0], L2 = periodic.length[D > 2 ? 2 : 0];
-  const double reach = Kernel::support * *std::max_element(P.h.begin(), P.h.end());
+  const auto [h_min, h_max] = std::minmax_element(P.h.begin(), P.h.end());
+  const double reach = Kernel::support * *h_max;
+  const bool uniform_h = *h_min == *h_max;  // then h_ij = h: no division per pair for 1/h_ij
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     double x_i[3] = {};
@@ -35,7 +37,7 @@ void summation_density(Particles<D>& P, const ClusterList& clusters, const Perio
     double rho[L] = {};
     // A particle farther than a support from every periodic face has all its pairs within
     // the support without the wrap: its loop leaves the wrap out.
-    const auto pairs = [&]<bool Wrap>() {
+    const auto pairs = [&]<bool Wrap, bool Uniform>() {
       for (std::size_t s = clusters.offset[i]; s < clusters.offset[i + 1]; ++s) {
         const std::size_t first = static_cast<std::size_t>(L) * clusters.index[s];
 #pragma omp simd
@@ -45,12 +47,15 @@ void summation_density(Particles<D>& P, const ClusterList& clusters, const Perio
           const double d0 = Wrap ? Periodicity<D>::wrap_component(x_i0 - x0[j], L0) : x_i0 - x0[j];
           const double d1 = D < 2 ? 0.0 : Wrap ? Periodicity<D>::wrap_component(x_i1 - x1[j], L1) : x_i1 - x1[j];
           const double d2 = D < 3 ? 0.0 : Wrap ? Periodicity<D>::wrap_component(x_i2 - x2[j], L2) : x_i2 - x2[j];
-          rho[l] += m[j] * Kernel::value(std::sqrt(d0 * d0 + d1 * d1 + d2 * d2), 0.5 * (h_i + h[j]));
+          const double h_ij = Uniform ? h_i : 0.5 * (h_i + h[j]);
+          rho[l] += m[j] * Kernel::value(std::sqrt(d0 * d0 + d1 * d1 + d2 * d2), h_ij);
         }
       }
     };
-    if (periodic.near_face(P.x[i], reach)) pairs.template operator()<true>();
-    else pairs.template operator()<false>();
+    if (periodic.near_face(P.x[i], reach))
+      uniform_h ? pairs.template operator()<true, true>() : pairs.template operator()<true, false>();
+    else
+      uniform_h ? pairs.template operator()<false, true>() : pairs.template operator()<false, false>();
     double sum = 0.0;
     for (int l = 0; l < L; ++l) sum += rho[l];
     if (!P.fixed[i]) P.rho[i] = sum;
