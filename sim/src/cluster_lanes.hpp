@@ -13,6 +13,18 @@ namespace stresswave::sim {
 
 inline constexpr double far_away = 1e30;  // an empty lane's coordinates
 
+// body.template operator()<f1, f2, ...>() with runtime flags as template arguments: a pair loop
+// compiled for each case (a wrap or none, one h or many), chosen per particle or per call.
+template <bool... Known, typename Body>
+void with_flags(const Body& body) {
+  body.template operator()<Known...>();
+}
+template <bool... Known, typename Body, typename... Flags>
+void with_flags(const Body& body, bool flag, Flags... rest) {
+  if (flag) with_flags<Known..., true>(body, rest...);
+  else with_flags<Known..., false>(body, rest...);
+}
+
 // to[lane] = from[the lane's particle], or `empty` in an empty lane.
 template <typename T>
 void lane_copy(const ClusterList& clusters, const T* from, double empty, std::vector<double>& to) {

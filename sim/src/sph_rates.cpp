@@ -33,6 +33,7 @@ void rates(Particles<D>& P, const ClusterList& clusters, double alpha, double be
   constexpr int L = ClusterList::size;
   const std::size_t n = P.size();
   if (clusters.particles() != n) throw std::logic_error("compute_rates: the cluster list is of another particle set");
+  if (n == 0) return;
   // The second particles' fields in the clusters' lanes (cluster_lanes.hpp); kept between
   // calls, and bound here because inside the parallel region a thread_local name would mean
   // each worker's own (empty) copy.
@@ -58,6 +59,8 @@ void rates(Particles<D>& P, const ClusterList& clusters, double alpha, double be
   const auto [h_min, h_max] = std::minmax_element(P.h.begin(), P.h.end());
   const double reach = Kernel::support * *h_max;
   const bool uniform_h = *h_min == *h_max;  // then h_ij = h: the kernel's 1/h is one per particle
+  const auto [first_material, last_material] = std::minmax_element(P.material.begin(), P.material.end());
+  const bool one_material = *first_material == *last_material;  // then no pair is an interface
   const double L0 = periodic.length[0], L1 = D > 1 ? periodic.length[D > 1 ? 1 : 0] : 0.0,
                L2 = D > 2 ? periodic.length[D > 2 ? 2 : 0] : 0.0;
 #pragma omp parallel
@@ -80,7 +83,7 @@ void rates(Particles<D>& P, const ClusterList& clusters, double alpha, double be
       double dv0[L] = {}, dv1[L] = {}, dv2[L] = {}, drho[L] = {}, de[L] = {}, max_mu[L] = {}, inside_count[L] = {};
       // A particle farther than a support from every periodic face has all its pairs within
       // the support without the wrap: its loop leaves the wrap out.
-      const auto pairs = [&]<bool Wrap, bool Uniform>() {
+      const auto pairs = [&]<bool Wrap, bool Uniform, bool OneMaterial>() {
       for (std::size_t s = clusters.offset[i]; s < clusters.offset[i + 1]; ++s) {
         const std::size_t first = static_cast<std::size_t>(L) * clusters.index[s];
 #pragma omp simd
@@ -107,7 +110,7 @@ void rates(Particles<D>& P, const ClusterList& clusters, double alpha, double be
           const double pi_ij = (-alpha * 0.5 * (c_i + c[j]) * mu + beta * mu * mu) / (0.5 * (rho_i + rho[j]));
           // Between two materials only compression is passed on: a solid in tension does not
           // pull the air after it (the interface would open), it lets go.
-          const bool interface = material[j] != material_i;
+          const bool interface = !OneMaterial && material[j] != material_i;
           const double w_j = weight[j];  // (std::max of an array element would keep the lanes scalar)
           const double wi = interface ? std::max(w_i, 0.0) : w_i;
           const double wj = interface ? std::max(w_j, 0.0) : w_j;
@@ -136,10 +139,7 @@ void rates(Particles<D>& P, const ClusterList& clusters, double alpha, double be
         }
       }
       };
-      if (periodic.near_face(P.x[i], reach))
-        uniform_h ? pairs.template operator()<true, true>() : pairs.template operator()<true, false>();
-      else
-        uniform_h ? pairs.template operator()<false, true>() : pairs.template operator()<false, false>();
+      with_flags(pairs, periodic.near_face(P.x[i], reach), uniform_h, one_material);
       double dv[3] = {}, sum_de = 0.0, sum_drho = 0.0, largest_mu = 0.0, count = 0.0;
       for (int l = 0; l < L; ++l) {
         dv[0] += dv0[l], dv[1] += dv1[l], dv[2] += dv2[l];

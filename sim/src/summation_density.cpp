@@ -18,6 +18,7 @@ void summation_density(Particles<D>& P, const ClusterList& clusters, const Perio
   constexpr int L = ClusterList::size;
   const std::size_t n = P.size();
   if (clusters.particles() != n) throw std::logic_error("summation_density: the cluster list is of another particle set");
+  if (n == 0) return;
   thread_local std::vector<double> x_kept[D], h_kept, m_kept;  // bound outside the parallel region
   std::vector<double>(&x_j)[D] = x_kept;
   lane_axes(clusters, P.x, far_away, x_j);
@@ -52,10 +53,7 @@ void summation_density(Particles<D>& P, const ClusterList& clusters, const Perio
         }
       }
     };
-    if (periodic.near_face(P.x[i], reach))
-      uniform_h ? pairs.template operator()<true, true>() : pairs.template operator()<true, false>();
-    else
-      uniform_h ? pairs.template operator()<false, true>() : pairs.template operator()<false, false>();
+    with_flags(pairs, periodic.near_face(P.x[i], reach), uniform_h);
     double sum = 0.0;
     for (int l = 0; l < L; ++l) sum += rho[l];
     if (!P.fixed[i]) P.rho[i] = sum;
