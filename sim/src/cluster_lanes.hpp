@@ -7,11 +7,18 @@
 #include <vector>
 
 #include "stresswave/sim/cluster_list.hpp"
+#include "stresswave/sim/neighbour_list.hpp"
 #include "stresswave/sim/vector.hpp"
 
 namespace stresswave::sim {
 
 inline constexpr double far_away = 1e30;  // an empty lane's coordinates
+
+// x_i - x_j on one axis, wrapped (neighbour_list.hpp) only where the pair loop needs it.
+template <int D, bool Wrap>
+double separation(double x_i, double x_j, double length) {
+  return Wrap ? Periodicity<D>::wrap_component(x_i - x_j, length) : x_i - x_j;
+}
 
 // body.template operator()<f1, f2, ...>() with runtime flags as template arguments: a pair loop
 // compiled for each case (a wrap or none, one h or many), chosen per particle or per call.

@@ -14,7 +14,7 @@ void form_clusters(const std::vector<Vec<D>>& x, const std::vector<double>& h, d
   const std::size_t n = x.size();
   out.lane.clear();
   out.home.resize(n);
-  Vec<D> lo, hi;
+  Vec<D> lo = Vec<D>::Zero(), hi = Vec<D>::Zero();  // the open cluster's box
   for (std::size_t i = 0; i < n; ++i) {
     const std::size_t filled = out.lane.size() % L;
     bool fits = filled != 0;
@@ -75,7 +75,6 @@ void cluster_neighbours(const std::vector<Vec<D>>& x, const std::vector<double>&
   candidates.clear();
   candidate_offset.assign(clusters + 1, 0);
   for (std::size_t I = 0; I < clusters; ++I) {
-    const std::size_t begin = candidates.size();
     candidates.push_back(static_cast<std::uint32_t>(I));
     candidates.insert(candidates.end(), box_pairs.index.begin() + static_cast<std::ptrdiff_t>(box_pairs.offset[I]),
                       box_pairs.index.begin() + static_cast<std::ptrdiff_t>(box_pairs.offset[I + 1]));

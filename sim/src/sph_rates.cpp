@@ -91,9 +91,9 @@ void rates(Particles<D>& P, const ClusterList& clusters, double alpha, double be
           const std::size_t j = first + l;
           // The axes written out, a scalar each: the compiler does not vectorise the lanes
           // over an array indexed by the axis.
-          const double dx0 = Wrap ? Periodicity<D>::wrap_component(x_i0 - x0[j], L0) : x_i0 - x0[j];
-          const double dx1 = D < 2 ? 0.0 : Wrap ? Periodicity<D>::wrap_component(x_i1 - x1[j], L1) : x_i1 - x1[j];
-          const double dx2 = D < 3 ? 0.0 : Wrap ? Periodicity<D>::wrap_component(x_i2 - x2[j], L2) : x_i2 - x2[j];
+          const double dx0 = separation<D, Wrap>(x_i0, x0[j], L0);
+          const double dx1 = D < 2 ? 0.0 : separation<D, Wrap>(x_i1, x1[j], L1);
+          const double dx2 = D < 3 ? 0.0 : separation<D, Wrap>(x_i2, x2[j], L2);
           const double r2 = dx0 * dx0 + dx1 * dx1 + dx2 * dx2;
           const double vr = (v_i0 - v0[j]) * dx0 + (D > 1 ? (v_i1 - v1[j]) * dx1 : 0.0) +
                             (D > 2 ? (v_i2 - v2[j]) * dx2 : 0.0);

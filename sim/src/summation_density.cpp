@@ -45,9 +45,9 @@ void summation_density(Particles<D>& P, const ClusterList& clusters, const Perio
         for (int l = 0; l < L; ++l) {
           const std::size_t j = first + l;
           // (the axes written out: the compiler does not vectorise the lanes over a loop on them)
-          const double d0 = Wrap ? Periodicity<D>::wrap_component(x_i0 - x0[j], L0) : x_i0 - x0[j];
-          const double d1 = D < 2 ? 0.0 : Wrap ? Periodicity<D>::wrap_component(x_i1 - x1[j], L1) : x_i1 - x1[j];
-          const double d2 = D < 3 ? 0.0 : Wrap ? Periodicity<D>::wrap_component(x_i2 - x2[j], L2) : x_i2 - x2[j];
+          const double d0 = separation<D, Wrap>(x_i0, x0[j], L0);
+          const double d1 = D < 2 ? 0.0 : separation<D, Wrap>(x_i1, x1[j], L1);
+          const double d2 = D < 3 ? 0.0 : separation<D, Wrap>(x_i2, x2[j], L2);
           const double h_ij = Uniform ? h_i : 0.5 * (h_i + h[j]);
           rho[l] += m[j] * Kernel::value(std::sqrt(d0 * d0 + d1 * d1 + d2 * d2), h_ij);
         }

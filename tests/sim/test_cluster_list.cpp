@@ -6,8 +6,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <random>
 
+#include "random_particles.hpp"
 #include "stresswave/sim/neighbour_cache.hpp"
 #include "stresswave/sim/spatial_order.hpp"
 
@@ -17,15 +17,7 @@ namespace {
 
 template <int D>
 void check_clusters(std::size_t n, double h_spread, bool periodic_first_axis, NeighbourSearch search) {
-  std::mt19937 rng(11 + D);
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
-  std::vector<Vec<D>> x(n);
-  std::vector<double> h(n);
-  const double base = 0.5 * std::pow(1.0 / static_cast<double>(n), 1.0 / D);
-  for (std::size_t i = 0; i < n; ++i) {
-    for (int a = 0; a < D; ++a) x[i][a] = unit(rng);
-    h[i] = x[i][0] < 0.2 ? base * h_spread * (0.5 + unit(rng)) : base * (0.5 + unit(rng));
-  }
+  const auto [x, h, base] = random_particles<D>(n, h_spread, 11 + D);
   const auto order = morton_order(x, 2.0 * base);
   std::vector<Vec<D>> xs(n);
   std::vector<double> hs(n);

@@ -5,8 +5,8 @@
 
 #include <algorithm>
 #include <iterator>
-#include <random>
 
+#include "random_particles.hpp"
 #include "stresswave/sim/neighbour_list.hpp"
 
 using namespace stresswave::sim;
@@ -25,16 +25,7 @@ std::vector<std::vector<std::uint32_t>> sets(const NeighbourList& list) {
 
 template <int D>
 void check_against_brute_force(std::size_t n, double h_spread, bool periodic_first_axis) {
-  std::mt19937 rng(7 + D);
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
-  std::vector<Vec<D>> x(n);
-  std::vector<double> h(n);
-  const double base = 0.5 * std::pow(1.0 / static_cast<double>(n), 1.0 / D);
-  for (std::size_t i = 0; i < n; ++i) {
-    for (int a = 0; a < D; ++a) x[i][a] = unit(rng);
-    // A cluster of large h (an expanding gas) in one corner, small h elsewhere.
-    h[i] = x[i][0] < 0.2 ? base * h_spread * (0.5 + unit(rng)) : base * (0.5 + unit(rng));
-  }
+  const auto [x, h, base] = random_particles<D>(n, h_spread, 7 + D);
   Periodicity<D> periodic;
   if (periodic_first_axis) periodic.length[0] = 1.0;
   const auto truth = sets<D>(brute_force_neighbours<D>(x, h, periodic));
