@@ -40,8 +40,6 @@ void cluster_boxes(const std::vector<Vec<D>>& x, const std::vector<double>& h, c
   constexpr std::size_t L = ClusterList::size;
   const std::size_t clusters = cl.clusters();
   out.centre.resize(clusters);
-  out.half_width.resize(clusters);
-  out.h_max.resize(clusters);
   out.reach.resize(clusters);
 #pragma omp parallel for schedule(static)
   for (std::size_t c = 0; c < clusters; ++c) {
@@ -54,17 +52,15 @@ void cluster_boxes(const std::vector<Vec<D>>& x, const std::vector<double>& h, c
       h_max = std::max(h_max, h[i]);
     }
     out.centre[c] = 0.5 * (lo + hi);
-    out.half_width[c] = 0.5 * (hi - lo);
-    out.h_max[c] = h_max;
-    out.reach[c] = h_max + out.half_width[c].norm();
+    out.reach[c] = h_max + 0.5 * (hi - lo).norm();
   }
 }
 
 template <int D>
 void cluster_neighbours(const std::vector<Vec<D>>& x, const std::vector<double>& h, const Periodicity<D>& periodic,
-                        const ClusterBoxes<D>& boxes, const NeighbourList& box_pairs, ClusterList& out) {
+                        const NeighbourList& box_pairs, ClusterList& out) {
   if (box_pairs.kind != ListKind::full) throw std::logic_error("cluster_neighbours needs a full list of the boxes");
-  const std::size_t n = x.size(), clusters = boxes.centre.size();
+  const std::size_t n = x.size(), clusters = out.clusters();
   // The candidates of cluster I's particles: I and its box neighbours, in the search's order
   // (sorting them measured slower and gained the pair loops nothing).
   thread_local std::vector<std::uint32_t> candidates_kept;
@@ -136,7 +132,7 @@ void cluster_neighbours(const std::vector<Vec<D>>& x, const std::vector<double>&
   template void cluster_boxes<D>(const std::vector<Vec<D>>&, const std::vector<double>&, const ClusterList&, \
                                  ClusterBoxes<D>&);                                                         \
   template void cluster_neighbours<D>(const std::vector<Vec<D>>&, const std::vector<double>&,             \
-                                      const Periodicity<D>&, const ClusterBoxes<D>&, const NeighbourList&, ClusterList&);
+                                      const Periodicity<D>&, const NeighbourList&, ClusterList&);
 STRESSWAVE_INSTANTIATE(1)
 STRESSWAVE_INSTANTIATE(2)
 STRESSWAVE_INSTANTIATE(3)

@@ -42,9 +42,8 @@ void form_clusters(const std::vector<Vec<D>>& x, const std::vector<double>& h, d
 
 template <int D>
 struct ClusterBoxes {
-  std::vector<Vec<D>> centre, half_width;
-  std::vector<double> h_max;  // the largest h of the cluster's particles
-  std::vector<double> reach;  // h_max + |half_width|: the search radius of the centre
+  std::vector<Vec<D>> centre;
+  std::vector<double> reach;  // the largest h of the cluster's particles plus the half-diagonal
 };
 
 // The boxes of the formed clusters of particles at x with smoothing lengths h.
@@ -57,6 +56,6 @@ void cluster_boxes(const std::vector<Vec<D>>& x, const std::vector<double>& h, c
 // clusters' list.
 template <int D>
 void cluster_neighbours(const std::vector<Vec<D>>& x, const std::vector<double>& h, const Periodicity<D>& periodic,
-                        const ClusterBoxes<D>& boxes, const NeighbourList& box_pairs, ClusterList& clusters);
+                        const NeighbourList& box_pairs, ClusterList& clusters);
 
 }  // namespace stresswave::sim
