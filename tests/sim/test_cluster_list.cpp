@@ -35,8 +35,10 @@ void check_clusters(std::size_t n, double h_spread, bool periodic_first_axis, Ne
     if (c.lane[k] == ClusterList::none) continue;
     ASSERT_LT(c.lane[k], n);
     ++seen[c.lane[k]];
-    if (k % L != 0) ASSERT_NE(c.lane[k - 1], ClusterList::none) << "an empty lane before a full one, lane " << k;
-    if (k % L != 0) ASSERT_LT(c.lane[k - 1], c.lane[k]) << "lanes out of order, lane " << k;
+    if (k % L != 0) {
+      ASSERT_NE(c.lane[k - 1], ClusterList::none) << "an empty lane before a full one, lane " << k;
+      ASSERT_LT(c.lane[k - 1], c.lane[k]) << "lanes out of order, lane " << k;
+    }
   }
   for (std::size_t i = 0; i < n; ++i) {
     ASSERT_EQ(seen[i], 1) << "particle " << i << " in " << seen[i] << " lanes";
