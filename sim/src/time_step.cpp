@@ -1,5 +1,6 @@
 #include "stresswave/sim/time_step.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -9,13 +10,13 @@ template <int D>
 double stable_time_step(const Particles<D>& P, double cfl, double alpha, double beta) {
   double dt = std::numeric_limits<double>::infinity();
   const std::size_t n = P.size();
-#pragma omp parallel for reduction(min : dt) schedule(static)
+  // Without a branch, so that the loop is vectorised: a zero signal speed or acceleration gives
+  // h / 0 = infinity, which the minimum passes over.
+#pragma omp parallel for simd reduction(min : dt) schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
-    if (P.fixed[i]) continue;
     const double signal = P.c[i] + 1.2 * (alpha * P.c[i] + beta * P.max_mu[i]);
-    if (signal > 0.0) dt = std::min(dt, P.h[i] / signal);
-    const double a = P.dv_dt[i].norm();
-    if (a > 0.0) dt = std::min(dt, std::sqrt(P.h[i] / a));
+    const double own = std::min(P.h[i] / signal, std::sqrt(P.h[i] / P.dv_dt[i].norm()));
+    dt = std::min(dt, P.fixed[i] ? std::numeric_limits<double>::infinity() : own);
   }
   return cfl * dt;
 }
