@@ -4,8 +4,8 @@
 Runs `stresswave sim` on the bench shock tube (data/scenes/bench_shocktube_2d.toml: LAMMPS's
 SPH shock-tube example, 50,200 particles, 400 steps) and on the paper's scene (1 mm, to 60 us),
 each with 1 and 2 threads; then the shock tube from 10k to 1M particles (the periodic strip made
-wider) with 2 threads, where the time per step is the difference of a 30-step and a 10-step run
-divided by 20 (set-up and the first neighbour build cancel); then, back to back, LAMMPS with
+wider) with 2 threads, where the time per step is the difference of a 50-step and a 10-step run
+divided by 40 (set-up and the first neighbour build cancel); then, back to back, LAMMPS with
 2 MPI ranks on the same problem (../shared/bench/lammps_sph_shocktube.sh, when present), once
 before stresswave's runs and once after; the ratio is taken against the faster of the two.
 Writes OUT/bench.json and OUT/time_per_step.png (log-log, against N and N log N), and prints a
@@ -102,7 +102,7 @@ def main():
     for rows in rows_list:
         log(f"scaling: {251 * rows} particles")
         short = run_sim(a.exe, BENCH, 2, strip(rows) + steps(10))
-        long = run_sim(a.exe, BENCH, 2, strip(rows) + steps(30))
+        long = run_sim(a.exe, BENCH, 2, strip(rows) + steps(50))
         per_step = (long["wall_s"] - short["wall_s"]) / (long["steps"] - short["steps"])
         result["scaling"].append({"particles": long["particles"], "time_per_step_s": per_step,
                                   "neighbours_mean": long["neighbours_mean"]})
