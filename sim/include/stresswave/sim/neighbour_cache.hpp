@@ -1,7 +1,8 @@
 #pragma once
-// A Verlet list for variable smoothing lengths: the neighbour list is built with every h
-// widened by a skin s_i = skin h_i, so it holds every pair with r < h_i + h_j + s_i + s_j, and it
-// is kept until some particle has moved and grown by more than its own skin since that build:
+// A Verlet list for variable smoothing lengths: the neighbour clusters (cluster_list.hpp) are
+// found with every h widened by a skin s_i = skin h_i, so they hold every pair with
+// r < h_i + h_j + s_i + s_j, and they are kept until some particle has moved and grown by more
+// than its own skin since that build:
 // while |x_i - x_i,build| + max(h_i - h_i,build, 0) <= s_i for all i, no pair can have come
 // within h_i + h_j that the list lacks. The pair loops test r against the current support.
 // skin = 0 rebuilds every step.
@@ -22,8 +23,8 @@ class NeighbourCache {
   double skin() const { return skin_; }
   // True before the first build and when some particle has used up its skin.
   bool stale(const std::vector<Vec<D>>& x, const std::vector<double>& h, const Periodicity<D>& periodic) const;
-  // Builds the list on x and h (of which the first n_tracked are the particles that stale()
-  // is asked about later; the rest, mirror ghosts, follow them).
+  // Forms the clusters and their lists on x and h (of which the first n_tracked are the
+  // particles that stale() is asked about later; the rest, mirror ghosts, follow them).
   void build(const std::vector<Vec<D>>& x, const std::vector<double>& h, std::size_t n_tracked,
              const Periodicity<D>& periodic);
   const ClusterList& clusters() const { return clusters_; }
