@@ -43,8 +43,7 @@ Particles<2> lattice(std::size_t n_side) {
 
 // Each pair within the support once.
 std::size_t pairs_in_support(const Particles<2>& P) {
-  const NeighbourList nl = cell_list_neighbours<2>(P.x, P.h, {}, ListKind::half);
-  return nl.index.size();
+  return cell_list_neighbours<2>(P.x, P.h).index.size() / 2;
 }
 
 void BM_KernelDerivative(benchmark::State& state) {

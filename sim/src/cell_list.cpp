@@ -110,10 +110,8 @@ void build_grid(const std::vector<Vec<D>>& x, const std::vector<double>& h, cons
 
 template <int D>
 void cell_list_neighbours(const std::vector<Vec<D>>& x, const std::vector<double>& h,
-                          const Periodicity<D>& periodic, ListKind kind, NeighbourList& out) {
+                          const Periodicity<D>& periodic, NeighbourList& out) {
   const std::size_t n = x.size();
-  const bool half = kind == ListKind::half;
-  out.kind = kind;
   out.offset.assign(n + 1, 0);
   out.index.clear();
   if (n == 0) return;
@@ -143,7 +141,7 @@ void cell_list_neighbours(const std::vector<Vec<D>>& x, const std::vector<double
     }
     std::vector<std::uint32_t>& local = block_index[tid];
     local.clear();
-    local.reserve((block_begin[tid + 1] - block_begin[tid]) * (half ? 20 : 40));
+    local.reserve((block_begin[tid + 1] - block_begin[tid]) * 40);
     for (std::size_t i = block_begin[tid]; i < block_begin[tid + 1]; ++i) {
       const double reach = h[i] + h_max_all;
       const auto home = grid.cell_of(x[i]);
@@ -175,7 +173,7 @@ void cell_list_neighbours(const std::vector<Vec<D>>& x, const std::vector<double
         if (grid.start[k + 1] > grid.start[k] && dist2 < limit * limit) {
           for (std::size_t s = grid.start[k]; s < grid.start[k + 1]; ++s) {
             const std::uint32_t j = grid.order[s];
-            if (half ? j <= i : j == i) continue;
+            if (j == i) continue;
             const Vec<D> dx = periodic.wrap(x[i] - x[j]);
             const double support = h[i] + h[j];
             if (dx.squaredNorm() < support * support) local.push_back(j);
@@ -203,20 +201,19 @@ void cell_list_neighbours(const std::vector<Vec<D>>& x, const std::vector<double
 
 template <int D>
 NeighbourList cell_list_neighbours(const std::vector<Vec<D>>& x, const std::vector<double>& h,
-                                   const Periodicity<D>& periodic, ListKind kind) {
+                                   const Periodicity<D>& periodic) {
   NeighbourList out;
-  cell_list_neighbours(x, h, periodic, kind, out);
+  cell_list_neighbours(x, h, periodic, out);
   return out;
 }
 
 template <int D>
 NeighbourList brute_force_neighbours(const std::vector<Vec<D>>& x, const std::vector<double>& h,
-                                     const Periodicity<D>& periodic, ListKind kind) {
+                                     const Periodicity<D>& periodic) {
   NeighbourList out;
-  out.kind = kind;
   out.offset.assign(x.size() + 1, 0);
   for (std::size_t i = 0; i < x.size(); ++i) {
-    for (std::size_t j = kind == ListKind::half ? i + 1 : 0; j < x.size(); ++j) {
+    for (std::size_t j = 0; j < x.size(); ++j) {
       if (j == i) continue;
       const double support = h[i] + h[j];
       if (periodic.wrap(x[i] - x[j]).squaredNorm() < support * support)
@@ -229,11 +226,11 @@ NeighbourList brute_force_neighbours(const std::vector<Vec<D>>& x, const std::ve
 
 #define STRESSWAVE_INSTANTIATE(D)                                                               \
   template NeighbourList cell_list_neighbours<D>(const std::vector<Vec<D>>&, const std::vector<double>&, \
-                                                 const Periodicity<D>&, ListKind);                     \
+                                                 const Periodicity<D>&);                               \
   template void cell_list_neighbours<D>(const std::vector<Vec<D>>&, const std::vector<double>&,          \
-                                        const Periodicity<D>&, ListKind, NeighbourList&);               \
+                                        const Periodicity<D>&, NeighbourList&);                         \
   template NeighbourList brute_force_neighbours<D>(const std::vector<Vec<D>>&, const std::vector<double>&, \
-                                                   const Periodicity<D>&, ListKind);
+                                                   const Periodicity<D>&);
 STRESSWAVE_INSTANTIATE(1)
 STRESSWAVE_INSTANTIATE(2)
 STRESSWAVE_INSTANTIATE(3)

@@ -1,7 +1,6 @@
 #include "stresswave/sim/cluster_list.hpp"
 
 #include <algorithm>
-#include <stdexcept>
 
 #include "cluster_lanes.hpp"
 
@@ -59,7 +58,6 @@ void cluster_boxes(const std::vector<Vec<D>>& x, const std::vector<double>& h, c
 template <int D>
 void cluster_neighbours(const std::vector<Vec<D>>& x, const std::vector<double>& h, const Periodicity<D>& periodic,
                         const NeighbourList& box_pairs, ClusterList& out) {
-  if (box_pairs.kind != ListKind::full) throw std::logic_error("cluster_neighbours needs a full list of the boxes");
   const std::size_t n = x.size(), clusters = out.clusters();
   // The candidates of cluster I's particles: I and its box neighbours, in the search's order
   // (sorting them measured slower and gained the pair loops nothing).

@@ -32,8 +32,8 @@ void NeighbourCache<D>::build(const std::vector<Vec<D>>& x, const std::vector<do
     if (periodic.length[a] > 0.0) max_half_diagonal = std::min(max_half_diagonal, 0.24 * periodic.length[a] - h_max);
   form_clusters(x, widened_, std::max(max_half_diagonal, 0.0), clusters_);
   cluster_boxes(x, widened_, clusters_, boxes_);
-  if (search_ == NeighbourSearch::tree) box_pairs_ = tree_neighbours<D>(boxes_.centre, boxes_.reach, periodic, ListKind::full);
-  else cell_list_neighbours<D>(boxes_.centre, boxes_.reach, periodic, ListKind::full, box_pairs_);
+  if (search_ == NeighbourSearch::tree) box_pairs_ = tree_neighbours<D>(boxes_.centre, boxes_.reach, periodic);
+  else cell_list_neighbours<D>(boxes_.centre, boxes_.reach, periodic, box_pairs_);
   cluster_neighbours(x, widened_, periodic, box_pairs_, clusters_);
   x_built_.assign(x.begin(), x.begin() + static_cast<std::ptrdiff_t>(n_tracked));
   h_built_.assign(h.begin(), h.begin() + static_cast<std::ptrdiff_t>(n_tracked));

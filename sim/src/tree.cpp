@@ -73,11 +73,9 @@ double box_distance_sq(const Vec<D>& p, const Vec<D>& lo, const Vec<D>& hi) {
 
 template <int D>
 NeighbourList tree_neighbours(const std::vector<Vec<D>>& x, const std::vector<double>& h,
-                              const Periodicity<D>& periodic, ListKind kind) {
+                              const Periodicity<D>& periodic) {
   const std::size_t n = x.size();
-  const bool half = kind == ListKind::half;
   NeighbourList out;
-  out.kind = kind;
   out.offset.assign(n + 1, 0);
   if (n == 0) return out;
   Tree<D> tree;
@@ -121,7 +119,7 @@ NeighbourList tree_neighbours(const std::vector<Vec<D>>& x, const std::vector<do
         }
         for (std::size_t s = node.begin; s < node.end; ++s) {
           const std::uint32_t j = tree.order[s];
-          if (half ? j <= i : j == i) continue;
+          if (j == i) continue;
           const double support = h[i] + h[j];
           if ((q - x[j]).squaredNorm() < support * support) per_particle[i].push_back(j);
         }
@@ -136,10 +134,10 @@ NeighbourList tree_neighbours(const std::vector<Vec<D>>& x, const std::vector<do
 }
 
 template NeighbourList tree_neighbours<1>(const std::vector<Vec<1>>&, const std::vector<double>&,
-                                          const Periodicity<1>&, ListKind);
+                                          const Periodicity<1>&);
 template NeighbourList tree_neighbours<2>(const std::vector<Vec<2>>&, const std::vector<double>&,
-                                          const Periodicity<2>&, ListKind);
+                                          const Periodicity<2>&);
 template NeighbourList tree_neighbours<3>(const std::vector<Vec<3>>&, const std::vector<double>&,
-                                          const Periodicity<3>&, ListKind);
+                                          const Periodicity<3>&);
 
 }  // namespace stresswave::sim

@@ -1,10 +1,8 @@
 // Both neighbour searches (cell list, hierarchical tree) find exactly the brute-force pairs
-// r < h_i + h_j, with smoothing lengths spread over a factor of 10 and with periodic axes; their
-// half lists hold exactly the pairs with j > i.
+// r < h_i + h_j, with smoothing lengths spread over a factor of 10 and with periodic axes.
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <iterator>
 
 #include "random_particles.hpp"
 #include "stresswave/sim/neighbour_list.hpp"
@@ -31,16 +29,10 @@ void check_against_brute_force(std::size_t n, double h_spread, bool periodic_fir
   const auto truth = sets<D>(brute_force_neighbours<D>(x, h, periodic));
   const auto cells = sets<D>(cell_list_neighbours<D>(x, h, periodic));
   const auto tree = sets<D>(tree_neighbours<D>(x, h, periodic));
-  const auto cells_half = sets<D>(cell_list_neighbours<D>(x, h, periodic, ListKind::half));
-  const auto tree_half = sets<D>(tree_neighbours<D>(x, h, periodic, ListKind::half));
   std::size_t pairs = 0;
   for (std::size_t i = 0; i < n; ++i) {
     ASSERT_EQ(cells[i], truth[i]) << "cell list, particle " << i;
     ASSERT_EQ(tree[i], truth[i]) << "tree, particle " << i;
-    std::vector<std::uint32_t> later;
-    std::copy_if(truth[i].begin(), truth[i].end(), std::back_inserter(later), [&](std::uint32_t j) { return j > i; });
-    ASSERT_EQ(cells_half[i], later) << "cell list, half, particle " << i;
-    ASSERT_EQ(tree_half[i], later) << "tree, half, particle " << i;
     pairs += truth[i].size();
   }
   EXPECT_GT(pairs, n * 4);  // the test means something only if there are many neighbours

@@ -1,10 +1,10 @@
 #pragma once
 // Neighbour lists: for each particle i, every j != i with |x_i - x_j| < h_i + h_j (the support
-// of the pair kernel W(r, (h_i + h_j) / 2)), or in a half list only those with j > i, so that the
-// pair loops evaluate each pair once and give both particles their share. Stored compressed:
-// the neighbours of i are index[offset[i] .. offset[i + 1]). Two builders find them, a cell list and the hierarchical
+// of the pair kernel W(r, (h_i + h_j) / 2)). Stored compressed: the neighbours of i are
+// index[offset[i] .. offset[i + 1]). Two builders find them, a cell list and the hierarchical
 // tree of the paper (Hernquist and Katz 1989); both prune by the largest h in a cell or node,
-// so that a few particles with a large h (expanding gas) cost only their own searches.
+// so that a few particles with a large h (expanding gas) cost only their own searches. The
+// solver searches its particle clusters' boxes with them (cluster_list.hpp).
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -13,10 +13,7 @@
 
 namespace stresswave::sim {
 
-enum class ListKind { full, half };
-
 struct NeighbourList {
-  ListKind kind = ListKind::full;
   std::vector<std::size_t> offset;  // size N + 1
   std::vector<std::uint32_t> index;
 };
@@ -47,20 +44,20 @@ struct Periodicity {
 
 template <int D>
 NeighbourList cell_list_neighbours(const std::vector<Vec<D>>& x, const std::vector<double>& h,
-                                   const Periodicity<D>& periodic = {}, ListKind kind = ListKind::full);
+                                   const Periodicity<D>& periodic = {});
 
 // The same into an existing list, reusing its memory (the solver's rebuilds).
 template <int D>
 void cell_list_neighbours(const std::vector<Vec<D>>& x, const std::vector<double>& h, const Periodicity<D>& periodic,
-                          ListKind kind, NeighbourList& out);
+                          NeighbourList& out);
 
 template <int D>
 NeighbourList tree_neighbours(const std::vector<Vec<D>>& x, const std::vector<double>& h,
-                              const Periodicity<D>& periodic = {}, ListKind kind = ListKind::full);
+                              const Periodicity<D>& periodic = {});
 
 // O(N^2) reference for tests.
 template <int D>
 NeighbourList brute_force_neighbours(const std::vector<Vec<D>>& x, const std::vector<double>& h,
-                                     const Periodicity<D>& periodic = {}, ListKind kind = ListKind::full);
+                                     const Periodicity<D>& periodic = {});
 
 }  // namespace stresswave::sim
