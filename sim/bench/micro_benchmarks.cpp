@@ -71,12 +71,15 @@ void BM_NeighbourSearch(benchmark::State& state) {
       static_cast<double>(cache.clusters().index.size()) / static_cast<double>(P.size());
 }
 
+// The density and force passes on the solver's clusters (skin 0.2 h); with range(1) = 1 the
+// density pass also marks the clusters in support, and the force pass visits only those.
 void BM_SummationDensity(benchmark::State& state) {
   auto P = lattice(static_cast<std::size_t>(state.range(0)));
-  NeighbourCache<2> cache(0.0, NeighbourSearch::cell_list);
+  NeighbourCache<2> cache(0.2, NeighbourSearch::cell_list);
   cache.build(P.x, P.h, P.size(), {});
+  ClustersInSupport in_support;
   for (auto _ : state) {
-    summation_density(P, cache.clusters(), Periodicity<2>{});
+    summation_density(P, cache.clusters(), Periodicity<2>{}, state.range(1) ? &in_support : nullptr);
     benchmark::DoNotOptimize(P.rho.data());
   }
   state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(pairs_in_support(P)));
@@ -85,15 +88,17 @@ void BM_SummationDensity(benchmark::State& state) {
 
 void BM_ForcePass(benchmark::State& state) {
   auto P = lattice(static_cast<std::size_t>(state.range(0)));
-  NeighbourCache<2> cache(0.0, NeighbourSearch::cell_list);
+  NeighbourCache<2> cache(0.2, NeighbourSearch::cell_list);
   cache.build(P.x, P.h, P.size(), {});
+  ClustersInSupport in_support;
+  summation_density(P, cache.clusters(), Periodicity<2>{}, &in_support);
   RateSettings settings;
   settings.pressure_gradient = PressureGradient::eq8;
   settings.continuity = Continuity::summation;
   settings.alpha = 0.75;
   settings.beta = 0.0;
   for (auto _ : state) {
-    compute_rates(P, cache.clusters(), settings, Periodicity<2>{});
+    compute_rates(P, cache.clusters(), settings, Periodicity<2>{}, state.range(1) ? &in_support : nullptr);
     benchmark::DoNotOptimize(P.dv_dt.data());
   }
   state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(pairs_in_support(P)));
@@ -106,7 +111,11 @@ BENCHMARK(BM_KernelDerivative);
 BENCHMARK(BM_NeighbourSearch)
     ->ArgsProduct({{100, 224, 1000}, {0, 1}})  // lattice side; cell list (0) or tree (1)
     ->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_SummationDensity)->Arg(100)->Arg(224)->Arg(1000)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_ForcePass)->Arg(100)->Arg(224)->Arg(1000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SummationDensity)
+    ->ArgsProduct({{100, 224, 1000}, {0, 1}})  // lattice side; without or with the marks
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ForcePass)
+    ->ArgsProduct({{100, 224, 1000}, {0, 1}})  // lattice side; all clusters within reach, or those in support
+    ->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();

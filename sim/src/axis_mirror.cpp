@@ -64,10 +64,10 @@ Particles<2>& AxisMirror::mirror(Particles<2>& P, bool choose_ghosts, double ski
   return M;
 }
 
-void AxisMirror::summation_density(Particles<2>& P, const ClusterList& clusters) {
+void AxisMirror::summation_density(Particles<2>& P, const ClusterList& clusters, ClustersInSupport* in_support) {
   const std::size_t n = P.size();
   Particles<2>& M = mirrored_;
-  sim::summation_density(M, clusters, Periodicity<2>{});
+  sim::summation_density(M, clusters, Periodicity<2>{}, in_support);
   std::copy(M.rho.begin(), M.rho.begin() + n, P.rho.begin());
   for (std::size_t g = 0; g < ghost_source_.size(); ++g) M.rho[n + g] = P.rho[ghost_source_[g]];
 }

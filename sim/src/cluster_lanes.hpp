@@ -6,6 +6,8 @@
 #include <cstddef>
 #include <vector>
 
+#include <immintrin.h>
+
 #include "stresswave/sim/cluster_list.hpp"
 #include "stresswave/sim/neighbour_list.hpp"
 #include "stresswave/sim/vector.hpp"
@@ -30,6 +32,18 @@ template <bool... Known, typename Body, typename... Flags>
 void with_flags(const Body& body, bool flag, Flags... rest) {
   if (flag) with_flags<Known..., true>(body, rest...);
   else with_flags<Known..., false>(body, rest...);
+}
+
+// Whether some lane's flag is non-zero: with AVX-512 one compare to a mask (a sum over the lanes
+// made the density pass half as fast again).
+inline bool any_lane(const double (&flags)[ClusterList::size]) {
+#if defined(__AVX512F__)
+  if constexpr (ClusterList::size == 8)
+    return _mm512_cmp_pd_mask(_mm512_loadu_pd(flags), _mm512_setzero_pd(), _CMP_NEQ_UQ) != 0;
+#endif
+  double sum = 0.0;
+  for (int l = 0; l < ClusterList::size; ++l) sum += flags[l];
+  return sum != 0.0;
 }
 
 // to[lane] = from[the lane's particle], or `empty` in an empty lane.

@@ -82,16 +82,17 @@ class Solver {
   }
   void evaluate_rates() {
     Particles<D>& S = *sums_;
-    if (rates_.continuity == Continuity::summation) {
+    const bool summed = rates_.continuity == Continuity::summation;
+    if (summed) {
       if constexpr (D == 2) {
-        if (mirror_) mirror_->summation_density(P_, neighbours_.clusters());
-        else summation_density(S, neighbours_.clusters(), periodic_);
+        if (mirror_) mirror_->summation_density(P_, neighbours_.clusters(), &in_support_);
+        else summation_density(S, neighbours_.clusters(), periodic_, &in_support_);
       } else {
-        summation_density(S, neighbours_.clusters(), periodic_);
+        summation_density(S, neighbours_.clusters(), periodic_, &in_support_);
       }
     }
     update_pressure_and_sound_speed(S, scene_.materials);
-    compute_rates(S, neighbours_.clusters(), rates_, periodic_);
+    compute_rates(S, neighbours_.clusters(), rates_, periodic_, summed ? &in_support_ : nullptr);
     double pairs = 0.0;
 #pragma omp parallel for schedule(static) reduction(+ : pairs)
     for (std::size_t i = 0; i < P_.size(); ++i) pairs += S.neighbour_count[i];
@@ -213,6 +214,7 @@ class Solver {
   Periodicity<D> periodic_;
   RateSettings rates_;
   NeighbourCache<D> neighbours_;
+  ClustersInSupport in_support_;  // found by the density pass, for the force pass on the same state
   std::vector<Vec<D>> v_half_;  // the half-step state while the predicted one is evaluated
   std::vector<double> e_half_, rho_half_;
   double pair_evaluations_ = 0.0;

@@ -27,8 +27,8 @@ namespace {
 // conserve total energy exactly with the momentum equation; only the compatible one keeps
 // e_i > 0 where neighbours' pressures differ by orders of magnitude.
 template <int D, PressureGradient Form, Continuity Cont, EnergyEquation Energy>
-void rates(Particles<D>& P, const ClusterList& clusters, double alpha, double beta,
-           const Periodicity<D>& periodic) {
+void rates(Particles<D>& P, const ClusterList& clusters, const ClustersInSupport* in_support, double alpha,
+           double beta, const Periodicity<D>& periodic) {
   using Kernel = CubicSpline<D>;
   constexpr int L = ClusterList::size;
   const std::size_t n = P.size();
@@ -61,6 +61,10 @@ void rates(Particles<D>& P, const ClusterList& clusters, double alpha, double be
   const bool uniform_h = *h_min == *h_max;  // then h_ij = h: the kernel's 1/h is one per particle
   const auto [first_material, last_material] = std::minmax_element(P.material.begin(), P.material.end());
   const bool one_material = *first_material == *last_material;  // then no pair is an interface
+  // The clusters each particle visits: all within reach, or those the density pass found within
+  // the support.
+  const std::uint32_t* visit = in_support ? in_support->index.data() : clusters.index.data();
+  const std::size_t* visit_end = in_support ? in_support->end.data() : clusters.offset.data() + 1;
   const double L0 = periodic.length[0], L1 = D > 1 ? periodic.length[D > 1 ? 1 : 0] : 0.0,
                L2 = D > 2 ? periodic.length[D > 2 ? 2 : 0] : 0.0;
 #pragma omp parallel
@@ -84,8 +88,8 @@ void rates(Particles<D>& P, const ClusterList& clusters, double alpha, double be
       // A particle farther than a support from every periodic face has all its pairs within
       // the support without the wrap: its loop leaves the wrap out.
       const auto pairs = [&]<bool Wrap, bool Uniform, bool OneMaterial>() {
-      for (std::size_t s = clusters.offset[i]; s < clusters.offset[i + 1]; ++s) {
-        const std::size_t first = static_cast<std::size_t>(L) * clusters.index[s];
+      for (std::size_t s = clusters.offset[i]; s < visit_end[i]; ++s) {
+        const std::size_t first = static_cast<std::size_t>(L) * visit[s];
 #pragma omp simd
         for (int l = 0; l < L; ++l) {
           const std::size_t j = first + l;
@@ -157,35 +161,43 @@ void rates(Particles<D>& P, const ClusterList& clusters, double alpha, double be
 
 // Each combination of forms is its own compiled loop: no flags are tested per pair.
 template <int D, PressureGradient Form, Continuity Cont>
-void rates_for_continuity(Particles<D>& P, const ClusterList& clusters, const RateSettings& s,
-                          const Periodicity<D>& periodic) {
-  if (s.energy == EnergyEquation::eq10) rates<D, Form, Cont, EnergyEquation::eq10>(P, clusters, s.alpha, s.beta, periodic);
-  else rates<D, Form, Cont, EnergyEquation::compatible>(P, clusters, s.alpha, s.beta, periodic);
+void rates_for_continuity(Particles<D>& P, const ClusterList& clusters, const ClustersInSupport* in_support,
+                          const RateSettings& s, const Periodicity<D>& periodic) {
+  if (s.energy == EnergyEquation::eq10)
+    rates<D, Form, Cont, EnergyEquation::eq10>(P, clusters, in_support, s.alpha, s.beta, periodic);
+  else
+    rates<D, Form, Cont, EnergyEquation::compatible>(P, clusters, in_support, s.alpha, s.beta, periodic);
 }
 
 template <int D, PressureGradient Form>
-void rates_for_form(Particles<D>& P, const ClusterList& clusters, const RateSettings& s,
-                    const Periodicity<D>& periodic) {
+void rates_for_form(Particles<D>& P, const ClusterList& clusters, const ClustersInSupport* in_support,
+                    const RateSettings& s, const Periodicity<D>& periodic) {
   switch (s.continuity) {
-    case Continuity::eq10: return rates_for_continuity<D, Form, Continuity::eq10>(P, clusters, s, periodic);
-    case Continuity::volume: return rates_for_continuity<D, Form, Continuity::volume>(P, clusters, s, periodic);
-    case Continuity::summation: return rates_for_continuity<D, Form, Continuity::summation>(P, clusters, s, periodic);
+    case Continuity::eq10:
+      return rates_for_continuity<D, Form, Continuity::eq10>(P, clusters, in_support, s, periodic);
+    case Continuity::volume:
+      return rates_for_continuity<D, Form, Continuity::volume>(P, clusters, in_support, s, periodic);
+    case Continuity::summation:
+      return rates_for_continuity<D, Form, Continuity::summation>(P, clusters, in_support, s, periodic);
   }
 }
 
 }  // namespace
 
 template <int D>
-void compute_rates(Particles<D>& particles, const ClusterList& neighbours,
-                   const RateSettings& settings, const Periodicity<D>& periodic) {
+void compute_rates(Particles<D>& particles, const ClusterList& clusters, const RateSettings& settings,
+                   const Periodicity<D>& periodic, const ClustersInSupport* in_support) {
   if (settings.pressure_gradient == PressureGradient::eq9)
-    rates_for_form<D, PressureGradient::eq9>(particles, neighbours, settings, periodic);
+    rates_for_form<D, PressureGradient::eq9>(particles, clusters, in_support, settings, periodic);
   else
-    rates_for_form<D, PressureGradient::eq8>(particles, neighbours, settings, periodic);
+    rates_for_form<D, PressureGradient::eq8>(particles, clusters, in_support, settings, periodic);
 }
 
-template void compute_rates<1>(Particles<1>&, const ClusterList&, const RateSettings&, const Periodicity<1>&);
-template void compute_rates<2>(Particles<2>&, const ClusterList&, const RateSettings&, const Periodicity<2>&);
-template void compute_rates<3>(Particles<3>&, const ClusterList&, const RateSettings&, const Periodicity<3>&);
+#define STRESSWAVE_INSTANTIATE(D)                                                                       \
+  template void compute_rates<D>(Particles<D>&, const ClusterList&, const RateSettings&, const Periodicity<D>&, \
+                                 const ClustersInSupport*);
+STRESSWAVE_INSTANTIATE(1)
+STRESSWAVE_INSTANTIATE(2)
+STRESSWAVE_INSTANTIATE(3)
 
 }  // namespace stresswave::sim

@@ -3,6 +3,7 @@ add_executable(sim_tests
   test_eos.cpp
   test_neighbours.cpp
   test_cluster_list.cpp
+  test_clusters_in_support.cpp
   test_shock_tube.cpp
   test_blast_and_interface.cpp
   test_shadowgraph.cpp

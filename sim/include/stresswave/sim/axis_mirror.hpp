@@ -42,7 +42,7 @@ class AxisMirror {
   // given to the particles and their ghosts. (The ring-mass form sum_j M_j W_ij / (2 pi y_i)
   // overestimates rho by up to 2.7x in the first rows off the axis, where |y_j| of the ghosts
   // does not average to y_i; the planar-mass form keeps a uniform lattice uniform.)
-  void summation_density(Particles<2>& particles, const ClusterList& clusters);
+  void summation_density(Particles<2>& particles, const ClusterList& clusters, ClustersInSupport* in_support);
   // After the EOS on the mirrored set: pressure and sound speed back to the particles.
   void take_pressure(Particles<2>& particles) const;
   // After the rates on the mirrored set: the particles' rates, with the hoop terms added.

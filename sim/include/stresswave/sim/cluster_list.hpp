@@ -31,6 +31,17 @@ struct ClusterList {
   std::size_t clusters() const { return lane.size() / size; }
 };
 
+// Of each particle's clusters within reach, those that hold a pair within the kernel's support
+// at the positions and smoothing lengths the density pass saw; the force pass on the same state
+// visits only these (a quarter fewer with the usual skin), since every pair beyond the support
+// gives it nothing. Particle i's are index[offset[i]] ... index[end[i] - 1], offset that of the
+// ClusterList; the marks are symmetric (pair ij within from one side is within from the other),
+// so every pair is still evaluated from both sides or from neither.
+struct ClustersInSupport {
+  std::vector<std::uint32_t> index;
+  std::vector<std::size_t> end;
+};
+
 // Walks the particles in their order and closes a cluster when it is full or when the next
 // particle would stretch its box beyond 4 h of that particle (two kernel radii) on some axis,
 // as where the Morton curve jumps: a cluster never spans far more than a particle's support.

@@ -16,9 +16,10 @@ struct RateSettings {
 };
 
 // Fills dv_dt, drho_dt, de_dt and max_mu of every particle (fixed ones too: their rates are
-// what the moving particles push into them, used to account for the boundary's work).
+// what the moving particles push into them, used to account for the boundary's work). With
+// in_support (from the density pass on the same state), only those clusters are visited.
 template <int D>
-void compute_rates(Particles<D>& particles, const ClusterList& clusters,
-                   const RateSettings& settings, const Periodicity<D>& periodic);
+void compute_rates(Particles<D>& particles, const ClusterList& clusters, const RateSettings& settings,
+                   const Periodicity<D>& periodic, const ClustersInSupport* in_support = nullptr);
 
 }  // namespace stresswave::sim

@@ -8,7 +8,10 @@
 
 namespace stresswave::sim {
 
+// With in_support, also the clusters with a pair within the support (cluster_list.hpp), for the
+// force pass that follows.
 template <int D>
-void summation_density(Particles<D>& particles, const ClusterList& clusters, const Periodicity<D>& periodic);
+void summation_density(Particles<D>& particles, const ClusterList& clusters, const Periodicity<D>& periodic,
+                       ClustersInSupport* in_support = nullptr);
 
 }  // namespace stresswave::sim
