@@ -3,7 +3,9 @@
 // fields the loops read, one contiguous array per field and axis, in the clusters' lanes. An
 // empty lane holds a particle far beyond every support, at rest and with no mass: every pair
 // with it is zero, so that no lane needs a mask.
+#include <algorithm>
 #include <cstddef>
+#include <utility>
 #include <vector>
 
 #include <immintrin.h>
@@ -44,6 +46,21 @@ inline bool any_lane(const double (&flags)[ClusterList::size]) {
   double sum = 0.0;
   for (int l = 0; l < ClusterList::size; ++l) sum += flags[l];
   return sum != 0.0;
+}
+
+// Thread t's share of the particles 0 ... n - 1, whose work is prefix[i + 1] - prefix[i] (the
+// length of i's list): one contiguous range each (each core keeps its own part of the lanes in
+// its cache), with equal work, not equal counts. (Where a shock has compressed the gas, the
+// particles have more neighbours: equal counts left one thread waiting a quarter of a pass.)
+template <typename Offset>
+std::pair<std::size_t, std::size_t> share_of_work(const std::vector<Offset>& prefix, std::size_t n, int t, int threads) {
+  const auto at = [&](int k) {
+    const double work = static_cast<double>(prefix[n] - prefix[0]) * k / threads;
+    const auto found = std::lower_bound(prefix.begin(), prefix.begin() + static_cast<std::ptrdiff_t>(n),
+                                        prefix[0] + static_cast<Offset>(work));
+    return static_cast<std::size_t>(found - prefix.begin());
+  };
+  return {t == 0 ? 0 : at(t), t + 1 == threads ? n : at(t + 1)};
 }
 
 // to[lane] = from[the lane's particle], or `empty` in an empty lane.

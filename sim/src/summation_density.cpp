@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include <omp.h>
+
 #include "cluster_lanes.hpp"
 #include "stresswave/sim/kernel.hpp"
 
@@ -38,43 +40,46 @@ void summation_density(Particles<D>& P, const ClusterList& clusters, const Perio
     in_support->end.resize(n);
     kept_index = in_support->index.data(), kept_end = in_support->end.data();
   }
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    double x_i[3] = {};
-    for (int a = 0; a < D; ++a) x_i[a] = P.x[i][a];
-    const double x_i0 = x_i[0], x_i1 = x_i[1], x_i2 = x_i[2], h_i = P.h[i];
-    double rho[L] = {};
-    // A particle farther than a support from every periodic face has all its pairs within
-    // the support without the wrap: its loop leaves the wrap out.
-    const auto pairs = [&]<bool Wrap, bool Uniform, bool Mark>() {
-      std::size_t kept = clusters.offset[i];
-      for (std::size_t s = clusters.offset[i]; s < clusters.offset[i + 1]; ++s) {
-        const std::size_t first = static_cast<std::size_t>(L) * clusters.index[s];
-        double within[L];
-#pragma omp simd
-        for (int l = 0; l < L; ++l) {
-          const std::size_t j = first + l;
-          // (the axes written out: the compiler does not vectorise the lanes over a loop on them)
-          const double d0 = separation<D, Wrap>(x_i0, x0[j], L0);
-          const double d1 = D < 2 ? 0.0 : separation<D, Wrap>(x_i1, x1[j], L1);
-          const double d2 = D < 3 ? 0.0 : separation<D, Wrap>(x_i2, x2[j], L2);
-          const double r2 = d0 * d0 + d1 * d1 + d2 * d2;
-          const double h_ij = Uniform ? h_i : 0.5 * (h_i + h[j]);
-          rho[l] += m[j] * Kernel::value(std::sqrt(r2), h_ij);
-          // (the force pass's test, as it writes it)
-          if constexpr (Mark) within[l] = r2 < Kernel::support * Kernel::support * h_ij * h_ij ? 1.0 : 0.0;
+#pragma omp parallel
+  {
+    const auto share = share_of_work(clusters.offset, n, omp_get_thread_num(), omp_get_num_threads());
+    for (std::size_t i = share.first; i < share.second; ++i) {
+      double x_i[3] = {};
+      for (int a = 0; a < D; ++a) x_i[a] = P.x[i][a];
+      const double x_i0 = x_i[0], x_i1 = x_i[1], x_i2 = x_i[2], h_i = P.h[i];
+      double rho[L] = {};
+      // A particle farther than a support from every periodic face has all its pairs within
+      // the support without the wrap: its loop leaves the wrap out.
+      const auto pairs = [&]<bool Wrap, bool Uniform, bool Mark>() {
+        std::size_t kept = clusters.offset[i];
+        for (std::size_t s = clusters.offset[i]; s < clusters.offset[i + 1]; ++s) {
+          const std::size_t first = static_cast<std::size_t>(L) * clusters.index[s];
+          double within[L];
+  #pragma omp simd
+          for (int l = 0; l < L; ++l) {
+            const std::size_t j = first + l;
+            // (the axes written out: the compiler does not vectorise the lanes over a loop on them)
+            const double d0 = separation<D, Wrap>(x_i0, x0[j], L0);
+            const double d1 = D < 2 ? 0.0 : separation<D, Wrap>(x_i1, x1[j], L1);
+            const double d2 = D < 3 ? 0.0 : separation<D, Wrap>(x_i2, x2[j], L2);
+            const double r2 = d0 * d0 + d1 * d1 + d2 * d2;
+            const double h_ij = Uniform ? h_i : 0.5 * (h_i + h[j]);
+            rho[l] += m[j] * Kernel::value(std::sqrt(r2), h_ij);
+            // (the force pass's test, as it writes it)
+            if constexpr (Mark) within[l] = r2 < Kernel::support * Kernel::support * h_ij * h_ij ? 1.0 : 0.0;
+          }
+          if constexpr (Mark) {
+            kept_index[kept] = clusters.index[s];
+            kept += any_lane(within);
+          }
         }
-        if constexpr (Mark) {
-          kept_index[kept] = clusters.index[s];
-          kept += any_lane(within);
-        }
-      }
-      if constexpr (Mark) kept_end[i] = kept;
-    };
-    with_flags(pairs, periodic.near_face(P.x[i], reach), uniform_h, in_support != nullptr);
-    double sum = 0.0;
-    for (int l = 0; l < L; ++l) sum += rho[l];
-    if (!P.fixed[i]) P.rho[i] = sum;
+        if constexpr (Mark) kept_end[i] = kept;
+      };
+      with_flags(pairs, periodic.near_face(P.x[i], reach), uniform_h, in_support != nullptr);
+      double sum = 0.0;
+      for (int l = 0; l < L; ++l) sum += rho[l];
+      if (!P.fixed[i]) P.rho[i] = sum;
+    }
   }
 }
 
