@@ -171,13 +171,18 @@ void cell_list_neighbours(const std::vector<Vec<D>>& x, const std::vector<double
         const long k = grid.flat(wrapped);
         const double limit = h[i] + grid.h_max[k];
         if (grid.start[k + 1] > grid.start[k] && dist2 < limit * limit) {
+          // Every candidate written, the next one over it unless it is a neighbour: no branch
+          // (about half the candidates are neighbours, a branch on it mispredicted half the time).
+          std::size_t kept = local.size();
+          local.resize(kept + grid.start[k + 1] - grid.start[k]);
           for (std::size_t s = grid.start[k]; s < grid.start[k + 1]; ++s) {
             const std::uint32_t j = grid.order[s];
-            if (j == i) continue;
             const Vec<D> dx = periodic.wrap(x[i] - x[j]);
             const double support = h[i] + h[j];
-            if (dx.squaredNorm() < support * support) local.push_back(j);
+            local[kept] = j;
+            kept += static_cast<std::size_t>((j != i) & (dx.squaredNorm() < support * support));
           }
+          local.resize(kept);
         }
         int a = 0;
         for (; a < D; ++a) {

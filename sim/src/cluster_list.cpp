@@ -108,7 +108,8 @@ void cluster_neighbours(const std::vector<Vec<D>>& x, const std::vector<double>&
         const double limit = h_i + lane_h[first + l];
         near = std::max(near, r2 < limit * limit ? 1.0 : 0.0);
       }
-      if (near > 0.0) out.index[slot++] = candidates[s];
+      out.index[slot] = candidates[s];  // (kept without a branch: see cell_list.cpp)
+      slot += static_cast<std::size_t>(near > 0.0);
     }
     out.offset[i + 1] = slot - upper_offset[i];
   }
