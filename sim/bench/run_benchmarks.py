@@ -5,19 +5,22 @@ Runs `stresswave sim` on the bench shock tube (data/scenes/bench_shocktube_2d.to
 SPH shock-tube example, 50,200 particles, 400 steps) and on the paper's scene (1 mm, to 60 us),
 each with 1 and 2 threads; then the shock tube from 10k to 1M particles (the periodic strip made
 wider) with 2 threads, where the time per step is the difference of a 50-step and a 10-step run
-divided by 40 (set-up and the first neighbour build cancel); then, back to back, LAMMPS with
-2 MPI ranks on the same problem (../shared/bench/lammps_sph_shocktube.sh, when present), once
-before stresswave's runs and once after; the ratio is taken against the faster of the two.
+divided by 40 (set-up and the first neighbour build cancel). The peer, LAMMPS with 2 MPI ranks
+on the same problem (../shared/bench/lammps_sph_shocktube.sh, when present), is measured in
+rounds, each a LAMMPS run and then a 2-thread stresswave run, back to back: on a shared machine
+the speed of both drifts by a third from minute to minute, so the ratio is given per round and,
+from each code's fastest run (interference only ever adds time), as a best-to-best ratio.
 Writes OUT/bench.json and OUT/time_per_step.png (log-log, against N and N log N), and prints a
 summary. Takes about 10 minutes on a 2-core machine (longer the first time LAMMPS is built).
 
 usage: sim/bench/run_benchmarks.py [--out DIR] [--exe build/bin/stresswave] [--lammps SCRIPT]
-                                   [--quick]   (--quick: 10k-200k only, no 1-thread paper run)
+                                   [--rounds 5] [--quick]   (--quick: 10k-200k only, no 1-thread paper run)
 """
 import argparse
 import json
 import math
 import os
+import statistics
 import subprocess
 import sys
 import tempfile
@@ -81,16 +84,31 @@ def main():
     ap.add_argument("--out", default=os.path.join(ROOT, "out", "bench"))
     ap.add_argument("--exe", default=os.path.join(ROOT, "build", "bin", "stresswave"))
     ap.add_argument("--lammps", default=os.path.join(ROOT, "..", "shared", "bench", "lammps_sph_shocktube.sh"))
+    ap.add_argument("--rounds", type=int, default=5, help="LAMMPS-then-stresswave rounds on the bench tube")
     ap.add_argument("--quick", action="store_true")
     a = ap.parse_args()
     os.makedirs(a.out, exist_ok=True)
     result = {"machine_cores": os.cpu_count(), "runs": {}, "scaling": [], "lammps": None}
     have_lammps = os.path.exists(a.lammps)
-    if have_lammps:  # once before stresswave's runs and once after, so a drift of the machine shows
-        log("LAMMPS SPH shock tube, 50,000 particles, 400 steps, 2 MPI ranks (before)")
-        result["lammps_before"] = run_lammps(a.lammps, 50000, 400, 2)
+    if have_lammps:
+        result["rounds"] = []
+        for r in range(a.rounds):
+            log(f"round {r + 1} of {a.rounds}: LAMMPS SPH shock tube, 50,000 particles, 400 steps, 2 MPI ranks, "
+                "then the bench shock tube, 2 threads")
+            peer = run_lammps(a.lammps, 50000, 400, 2)
+            ours = run_sim(a.exe, BENCH, 2, [])
+            result["rounds"].append({"lammps": peer, "stresswave": ours,
+                                     "ratio": ours["particle_steps_per_s"] / peer["particle_steps_per_s"]})
+        fastest = lambda code: max((r[code] for r in result["rounds"]), key=lambda run: run["particle_steps_per_s"])
+        result["lammps"] = fastest("lammps")
+        result["runs"]["bench_shocktube_2t"] = fastest("stresswave")
+        result["ratio_to_lammps"] = (result["runs"]["bench_shocktube_2t"]["particle_steps_per_s"] /
+                                     result["lammps"]["particle_steps_per_s"])
+        result["ratio_median"] = statistics.median(r["ratio"] for r in result["rounds"])
+    else:
+        log(f"no LAMMPS script at {a.lammps}: the peer is not measured")
 
-    for threads in (1, 2):
+    for threads in (1,) if have_lammps else (1, 2):
         log(f"bench shock tube, {threads} thread(s)")
         result["runs"][f"bench_shocktube_{threads}t"] = run_sim(a.exe, BENCH, threads, [])
     paper = ["shadowgraph.times=[6.0e-5]", 'shadowgraph.products=["density"]']
@@ -107,16 +125,6 @@ def main():
         result["scaling"].append({"particles": long["particles"], "time_per_step_s": per_step,
                                   "neighbours_mean": long["neighbours_mean"]})
 
-    if have_lammps:
-        log("LAMMPS SPH shock tube, 50,000 particles, 400 steps, 2 MPI ranks (after)")
-        result["lammps"] = run_lammps(a.lammps, 50000, 400, 2)
-        ours = result["runs"]["bench_shocktube_2t"]["particle_steps_per_s"]
-        # Against the faster of LAMMPS's two runs: the ratio is not flattered by a slow one.
-        best = max(result["lammps"]["particle_steps_per_s"], result["lammps_before"]["particle_steps_per_s"])
-        result["ratio_to_lammps"] = ours / best
-    else:
-        log(f"no LAMMPS script at {a.lammps}: the peer is not measured")
-
     plot(result["scaling"], os.path.join(a.out, "time_per_step.png"))
     with open(os.path.join(a.out, "bench.json"), "w") as f:
         json.dump(result, f, indent=2)
@@ -127,11 +135,13 @@ def main():
     for s in result["scaling"]:
         print(f"scaling N={s['particles']:>8}  {1e3 * s['time_per_step_s']:.2f} ms per step")
     if result["lammps"]:
-        l = result["lammps"]
-        b = result["lammps_before"]
-        print(f"LAMMPS 2 ranks N={l['particles']}  {b['particle_steps_per_s']:.3e} (before) and "
-              f"{l['particle_steps_per_s']:.3e} (after) particle-steps/s  (loops {b['loop_s']:.1f} and "
-              f"{l['loop_s']:.1f} s)  ratio stresswave/LAMMPS = {result['ratio_to_lammps']:.2f} (against the faster)")
+        for k, r in enumerate(result["rounds"]):
+            print(f"round {k + 1}: LAMMPS 2 ranks {r['lammps']['particle_steps_per_s']:.3e} (loop "
+                  f"{r['lammps']['loop_s']:.2f} s), stresswave 2 threads {r['stresswave']['particle_steps_per_s']:.3e} "
+                  f"({r['stresswave']['wall_s']:.2f} s): ratio {r['ratio']:.2f}")
+        print(f"LAMMPS 2 ranks N={result['lammps']['particles']}: fastest {result['lammps']['particle_steps_per_s']:.3e} "
+              f"particle-steps/s; ratio stresswave/LAMMPS fastest to fastest {result['ratio_to_lammps']:.2f}, "
+              f"median of the rounds {result['ratio_median']:.2f}")
     print(os.path.join(a.out, "bench.json"))
 
 
