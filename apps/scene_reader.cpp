@@ -134,6 +134,7 @@ void read_sph(TomlReader t, Scene& scene) {
   s.fixed_dt = t.number_or_keyword("dt", "cfl", Bounds::positive());
   s.cfl = t.number_or("cfl", s.cfl, {0.0, 1.0, true, false});
   s.max_h_growth = t.number_or("max_h_growth", s.max_h_growth, {1.0, 1e6, true, false});
+  s.min_dt_fraction = t.number_or("min_dt_fraction", s.min_dt_fraction, {0.0, 1.0, false, true});
   s.neighbour_skin = t.number_or("neighbour_skin", s.neighbour_skin, {0.0, 2.0});
   t.finish();
 }

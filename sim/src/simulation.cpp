@@ -250,8 +250,21 @@ RunResult Solver<D>::run(RunObserver& observer) {
   record_gauges(t, result.gauges);
   while (next_output < outputs.size() && outputs[next_output] <= 0.0) observer.snapshot(view(outputs[next_output++]));
 
+  double first_stable = 0.0;
   while (next_output < outputs.size()) {
     const double stable = stable_time_step(P_, scene_.sph.cfl, rates_.alpha, rates_.beta);
+    if (steps == 0) first_stable = stable;
+    // A collapsing step (a particle squeezed or heated without bound) would never reach t_end.
+    if (stable < scene_.sph.min_dt_fraction * first_stable) {
+      const std::size_t i = time_step_limiter(P_, rates_.alpha, rates_.beta);
+      result.stable = false;
+      result.failure = fmt::format(
+          "step {}, t = {:.6g} s: the time step collapsed to {:.3g} s, below {:g} of the first step's {:.3g} s "
+          "(sph.min_dt_fraction), set by particle {} ({}, h = {:.3g} m, c = {:.4g} m/s, |a| = {:.3g} m/s2)",
+          steps, t, stable, scene_.sph.min_dt_fraction, first_stable, i, scene_.materials[P_.material[i]].name,
+          P_.h[i], P_.c[i], P_.dv_dt[i].norm());
+      break;
+    }
     double dt = scene_.sph.fixed_dt.value_or(stable);
     if (scene_.sph.fixed_dt && *scene_.sph.fixed_dt > stable && !warned_dt) {
       observer.warning(fmt::format("step {}: the fixed time step {:.3g} s exceeds the CFL bound {:.3g} s (cfl = {})",

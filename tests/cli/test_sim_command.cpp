@@ -97,6 +97,7 @@ TEST(SimCommand, RefusesBadScenesWithOneLine) {
   expect_bad_input("--set 'sph.kernel=\"gaussian\"'", "sph.kernel");
   expect_bad_input("--set 'scene.t_end=\"soon\"'", "scene.t_end");
   expect_bad_input("--set 'sph.dt=\"fast\"'", "sph.dt");
+  expect_bad_input("--set sph.min_dt_fraction=1.0", "sph.min_dt_fraction");  // must be below 1
   expect_bad_input("--set 'sph.spacing'", "--set");  // not dotted.key=value
 }
 
@@ -131,4 +132,19 @@ TEST(SimCommand, UnstableRunExitsOneWithItsReason) {
   EXPECT_NE(summary["failure"].get<std::string>().find("step"), std::string::npos);
   EXPECT_LT(summary["t_end"].get<double>(), 0.05);
   EXPECT_TRUE(fs::exists(out / "run.h5"));  // kept, with the snapshots before the failure
+}
+
+TEST(SimCommand, CollapsingTimeStepStopsTheRun) {
+  // The shock tube's stable step shrinks as its shock forms (the viscosity's signal speed grows),
+  // so a watchdog set to 0.999 of the first step must stop it, naming the particle that set it.
+  const fs::path out = fresh_dir("collapse");
+  const Outcome r = sim_with("--set sph.min_dt_fraction=0.999", out);
+  EXPECT_EQ(r.code, 1) << r.err;
+  const auto summary = nlohmann::json::parse(slurp(out / "summary.json"));
+  EXPECT_EQ(summary["status"], "unstable");
+  ASSERT_TRUE(summary["failure"].is_string());
+  const std::string failure = summary["failure"].get<std::string>();
+  EXPECT_NE(failure.find("time step collapsed"), std::string::npos) << failure;
+  EXPECT_NE(failure.find("sph.min_dt_fraction"), std::string::npos) << failure;
+  EXPECT_NE(failure.find("set by particle"), std::string::npos) << failure;
 }

@@ -64,6 +64,7 @@ struct SphSettings {
   std::optional<double> fixed_dt;  // seconds; empty: CFL
   double cfl = 0.3;
   double max_h_growth = 10.0;      // h beyond this multiple of h0 counts as runaway
+  double min_dt_fraction = 1e-3;   // a stable step below this fraction of the first one has collapsed (0: no check)
   double neighbour_skin = 0.2;     // Verlet skin of the neighbour list, in units of each h
 };
 

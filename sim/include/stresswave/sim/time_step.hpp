@@ -9,4 +9,8 @@ namespace stresswave::sim {
 template <int D>
 double stable_time_step(const Particles<D>& particles, double cfl, double alpha, double beta);
 
+// The particle whose bound sets that step (for the watchdog's message).
+template <int D>
+std::size_t time_step_limiter(const Particles<D>& particles, double alpha, double beta);
+
 }  // namespace stresswave::sim
