@@ -5,7 +5,7 @@ Runs `stresswave sim` on the bench shock tube (data/scenes/bench_shocktube_2d.to
 SPH shock-tube example, 50,200 particles, 400 steps) and on the paper's scene (1 mm, to 60 us),
 each with 1 and 2 threads; then the shock tube from 10k to 1M particles (the periodic strip made
 wider) with 2 threads, where the time per step is the difference of a 50-step and a 10-step run
-divided by 40 (set-up and the first neighbour build cancel). The peer, LAMMPS with 2 MPI ranks
+divided by 40 (set-up and the first neighbour build cancel; each the faster of two). The peer, LAMMPS with 2 MPI ranks
 on the same problem (../shared/bench/lammps_sph_shocktube.sh, when present), is measured in
 rounds, each a LAMMPS run and then a 2-thread stresswave run, back to back: on a shared machine
 the speed of both drifts by a third from minute to minute, so the ratio is given per round and,
@@ -119,8 +119,9 @@ def main():
     rows_list = (40, 200, 800) if a.quick else (40, 200, 800, 2000, 4000)
     for rows in rows_list:
         log(f"scaling: {251 * rows} particles")
-        short = run_sim(a.exe, BENCH, 2, strip(rows) + steps(10))
-        long = run_sim(a.exe, BENCH, 2, strip(rows) + steps(50))
+        # Each run twice, the faster kept (interference only adds time).
+        short = min((run_sim(a.exe, BENCH, 2, strip(rows) + steps(10)) for _ in range(2)), key=lambda r: r["wall_s"])
+        long = min((run_sim(a.exe, BENCH, 2, strip(rows) + steps(50)) for _ in range(2)), key=lambda r: r["wall_s"])
         per_step = (long["wall_s"] - short["wall_s"]) / (long["steps"] - short["steps"])
         result["scaling"].append({"particles": long["particles"], "time_per_step_s": per_step,
                                   "neighbours_mean": long["neighbours_mean"]})
