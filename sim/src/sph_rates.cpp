@@ -93,7 +93,7 @@ void rates(Particles<D>& P, const ClusterList& clusters, const ClustersInSupport
         const auto pairs = [&]<bool Wrap, bool Uniform, bool OneMaterial>() {
         for (std::size_t s = clusters.offset[i]; s < visit_end[i]; ++s) {
           const std::size_t first = static_cast<std::size_t>(L) * visit[s];
-  #pragma omp simd
+#pragma omp simd
           for (int l = 0; l < L; ++l) {
             const std::size_t j = first + l;
             // The axes written out, a scalar each: the compiler does not vectorise the lanes

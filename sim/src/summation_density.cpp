@@ -55,7 +55,7 @@ void summation_density(Particles<D>& P, const ClusterList& clusters, const Perio
         for (std::size_t s = clusters.offset[i]; s < clusters.offset[i + 1]; ++s) {
           const std::size_t first = static_cast<std::size_t>(L) * clusters.index[s];
           double within[L];
-  #pragma omp simd
+#pragma omp simd
           for (int l = 0; l < L; ++l) {
             const std::size_t j = first + l;
             // (the axes written out: the compiler does not vectorise the lanes over a loop on them)
