@@ -31,8 +31,9 @@ double stable_time_step(const Particles<D>& P, double cfl, double alpha, double 
 template <int D>
 std::size_t time_step_limiter(const Particles<D>& P, double alpha, double beta) {
   std::size_t limiter = 0;
-  for (std::size_t i = 1; i < P.size(); ++i)
-    if (own_time_step(P, i, alpha, beta) < own_time_step(P, limiter, alpha, beta)) limiter = i;
+  double smallest = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < P.size(); ++i)
+    if (const double own = own_time_step(P, i, alpha, beta); own < smallest) smallest = own, limiter = i;
   return limiter;
 }
 
