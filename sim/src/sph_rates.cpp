@@ -77,88 +77,87 @@ void rates(Particles<D>& P, const ClusterList& clusters, const ClustersInSupport
       // (in the same order as for the first particle below: f_ji = -f_ij to the bit)
       weight[k] = Form == PressureGradient::eq9 ? weight[k] * inv_rho[k] : weight[k] * inv_rho[k] * inv_rho[k];
     }
-    {  // (the particles of each thread: cluster_lanes.hpp)
-      const auto share = share_of_work(clusters.offset, n, omp_get_thread_num(), omp_get_num_threads());
-      for (std::size_t i = share.first; i < share.second; ++i) {
-        double x_i[3] = {}, v_i[3] = {};
-        for (int a = 0; a < D; ++a) x_i[a] = P.x[i][a], v_i[a] = P.v[i][a];
-        const double x_i0 = x_i[0], x_i1 = x_i[1], x_i2 = x_i[2], v_i0 = v_i[0], v_i1 = v_i[1], v_i2 = v_i[2];
-        const double h_i = P.h[i], rho_i = P.rho[i], inv_rho_i = 1.0 / rho_i, c_i = P.c[i];
-        const double w_i = Form == PressureGradient::eq9 ? P.p[i] * inv_rho_i : P.p[i] * inv_rho_i * inv_rho_i;
-        const double material_i = P.material[i];
-        // Per lane; summed over the lanes at the end.
-        double dv0[L] = {}, dv1[L] = {}, dv2[L] = {}, drho[L] = {}, de[L] = {}, max_mu[L] = {}, inside_count[L] = {};
-        // A particle farther than a support from every periodic face has all its pairs within
-        // the support without the wrap: its loop leaves the wrap out.
-        const auto pairs = [&]<bool Wrap, bool Uniform, bool OneMaterial>() {
-        for (std::size_t s = clusters.offset[i]; s < visit_end[i]; ++s) {
-          const std::size_t first = static_cast<std::size_t>(L) * visit[s];
+    // Each thread's particles: a contiguous range of equal work (cluster_lanes.hpp).
+    const auto share = share_of_work(clusters.offset, n, omp_get_thread_num(), omp_get_num_threads());
+    for (std::size_t i = share.first; i < share.second; ++i) {
+      double x_i[3] = {}, v_i[3] = {};
+      for (int a = 0; a < D; ++a) x_i[a] = P.x[i][a], v_i[a] = P.v[i][a];
+      const double x_i0 = x_i[0], x_i1 = x_i[1], x_i2 = x_i[2], v_i0 = v_i[0], v_i1 = v_i[1], v_i2 = v_i[2];
+      const double h_i = P.h[i], rho_i = P.rho[i], inv_rho_i = 1.0 / rho_i, c_i = P.c[i];
+      const double w_i = Form == PressureGradient::eq9 ? P.p[i] * inv_rho_i : P.p[i] * inv_rho_i * inv_rho_i;
+      const double material_i = P.material[i];
+      // Per lane; summed over the lanes at the end.
+      double dv0[L] = {}, dv1[L] = {}, dv2[L] = {}, drho[L] = {}, de[L] = {}, max_mu[L] = {}, inside_count[L] = {};
+      // A particle farther than a support from every periodic face has all its pairs within
+      // the support without the wrap: its loop leaves the wrap out.
+      const auto pairs = [&]<bool Wrap, bool Uniform, bool OneMaterial>() {
+      for (std::size_t s = clusters.offset[i]; s < visit_end[i]; ++s) {
+        const std::size_t first = static_cast<std::size_t>(L) * visit[s];
 #pragma omp simd
-          for (int l = 0; l < L; ++l) {
-            const std::size_t j = first + l;
-            // The axes written out, a scalar each: the compiler does not vectorise the lanes
-            // over an array indexed by the axis.
-            const double dx0 = separation<D, Wrap>(x_i0, x0[j], L0);
-            const double dx1 = D < 2 ? 0.0 : separation<D, Wrap>(x_i1, x1[j], L1);
-            const double dx2 = D < 3 ? 0.0 : separation<D, Wrap>(x_i2, x2[j], L2);
-            const double r2 = dx0 * dx0 + dx1 * dx1 + dx2 * dx2;
-            const double vr = (v_i0 - v0[j]) * dx0 + (D > 1 ? (v_i1 - v1[j]) * dx1 : 0.0) +
-                              (D > 2 ? (v_i2 - v2[j]) * dx2 : 0.0);
-            const double h_ij = Uniform ? h_i : 0.5 * (h_i + h[j]);
-            // Pairs beyond the support give nothing (the kernel's gradient vanishes there; |mu|
-            // and the count are masked); i itself and any coincident particle (r = 0) exert no
-            // pair force.
-            const double inside = (r2 < Kernel::support * Kernel::support * h_ij * h_ij) & (r2 > 0.0) ? 1.0 : 0.0;
-            const double r = std::sqrt(r2);
-            const double f_w = inside * Kernel::derivative(r, h_ij) / (r + (1.0 - inside));  // grad W = f_w dx
-            const double v_dot_grad = f_w * vr;
-            // Monaghan's Pi_ij: acts only between approaching particles (vr < 0).
-            const double mu = h_ij * std::min(vr, 0.0) / (r2 + 0.01 * h_ij * h_ij);
-            const double pi_ij = (-alpha * 0.5 * (c_i + c[j]) * mu + beta * mu * mu) / (0.5 * (rho_i + rho[j]));
-            // Between two materials only compression is passed on: a solid in tension does not
-            // pull the air after it (the interface would open), it lets go.
-            const bool interface = !OneMaterial && material[j] != material_i;
-            const double w_j = weight[j];  // (std::max of an array element would keep the lanes scalar)
-            const double wi = interface ? std::max(w_i, 0.0) : w_i;
-            const double wj = interface ? std::max(w_j, 0.0) : w_j;
-            const double p_term = Form == PressureGradient::eq9 ? wi * inv_rho[j] + wj * inv_rho_i : wi + wj;
-            const double force = (p_term + pi_ij) * f_w;
-            dv0[l] -= m[j] * force * dx0;  // Eq. 10, momentum
-            dv1[l] -= m[j] * force * dx1;
-            dv2[l] -= m[j] * force * dx2;
-            if constexpr (Energy == EnergyEquation::eq10) {  // Eq. 10, energy
-              de[l] += m[j] * 0.5 * (p_term + pi_ij) * v_dot_grad;
-            } else {  // its compatible form
-              const double own_i = Form == PressureGradient::eq9 ? wi * inv_rho[j] : wi;
-              de[l] += m[j] * (own_i + 0.5 * pi_ij) * v_dot_grad;
-            }
-            if constexpr (Cont == Continuity::eq10) {  // Eq. 10, continuity
-              drho[l] += m[j] * v_dot_grad;
-            } else if constexpr (Cont == Continuity::volume) {
-              // The volume-weighted form reads a neighbour of another material only if that one
-              // is the denser: the gas or air beside a moving solid expands or compresses with
-              // it, but a stiff solid must not read the air's motion as its own strain.
-              drho[l] += !interface || rho[j] > rho_i ? rho_i * m[j] * inv_rho[j] * v_dot_grad : 0.0;
-            }
-            const double mu_l = max_mu[l];
-            max_mu[l] = std::max(mu_l, -mu * inside);
-            inside_count[l] += inside;
-          }
-        }
-        };
-        with_flags(pairs, periodic.near_face(P.x[i], reach), uniform_h, one_material);
-        double dv[3] = {}, sum_de = 0.0, sum_drho = 0.0, largest_mu = 0.0, count = 0.0;
         for (int l = 0; l < L; ++l) {
-          dv[0] += dv0[l], dv[1] += dv1[l], dv[2] += dv2[l];
-          sum_de += de[l], sum_drho += drho[l], count += inside_count[l];
-          largest_mu = std::max(largest_mu, max_mu[l]);
+          const std::size_t j = first + l;
+          // The axes written out, a scalar each: the compiler does not vectorise the lanes
+          // over an array indexed by the axis.
+          const double dx0 = separation<D, Wrap>(x_i0, x0[j], L0);
+          const double dx1 = D < 2 ? 0.0 : separation<D, Wrap>(x_i1, x1[j], L1);
+          const double dx2 = D < 3 ? 0.0 : separation<D, Wrap>(x_i2, x2[j], L2);
+          const double r2 = dx0 * dx0 + dx1 * dx1 + dx2 * dx2;
+          const double vr = (v_i0 - v0[j]) * dx0 + (D > 1 ? (v_i1 - v1[j]) * dx1 : 0.0) +
+                            (D > 2 ? (v_i2 - v2[j]) * dx2 : 0.0);
+          const double h_ij = Uniform ? h_i : 0.5 * (h_i + h[j]);
+          // Pairs beyond the support give nothing (the kernel's gradient vanishes there; |mu|
+          // and the count are masked); i itself and any coincident particle (r = 0) exert no
+          // pair force.
+          const double inside = (r2 < Kernel::support * Kernel::support * h_ij * h_ij) & (r2 > 0.0) ? 1.0 : 0.0;
+          const double r = std::sqrt(r2);
+          const double f_w = inside * Kernel::derivative(r, h_ij) / (r + (1.0 - inside));  // grad W = f_w dx
+          const double v_dot_grad = f_w * vr;
+          // Monaghan's Pi_ij: acts only between approaching particles (vr < 0).
+          const double mu = h_ij * std::min(vr, 0.0) / (r2 + 0.01 * h_ij * h_ij);
+          const double pi_ij = (-alpha * 0.5 * (c_i + c[j]) * mu + beta * mu * mu) / (0.5 * (rho_i + rho[j]));
+          // Between two materials only compression is passed on: a solid in tension does not
+          // pull the air after it (the interface would open), it lets go.
+          const bool interface = !OneMaterial && material[j] != material_i;
+          const double w_j = weight[j];  // (std::max of an array element would keep the lanes scalar)
+          const double wi = interface ? std::max(w_i, 0.0) : w_i;
+          const double wj = interface ? std::max(w_j, 0.0) : w_j;
+          const double p_term = Form == PressureGradient::eq9 ? wi * inv_rho[j] + wj * inv_rho_i : wi + wj;
+          const double force = (p_term + pi_ij) * f_w;
+          dv0[l] -= m[j] * force * dx0;  // Eq. 10, momentum
+          dv1[l] -= m[j] * force * dx1;
+          dv2[l] -= m[j] * force * dx2;
+          if constexpr (Energy == EnergyEquation::eq10) {  // Eq. 10, energy
+            de[l] += m[j] * 0.5 * (p_term + pi_ij) * v_dot_grad;
+          } else {  // its compatible form
+            const double own_i = Form == PressureGradient::eq9 ? wi * inv_rho[j] : wi;
+            de[l] += m[j] * (own_i + 0.5 * pi_ij) * v_dot_grad;
+          }
+          if constexpr (Cont == Continuity::eq10) {  // Eq. 10, continuity
+            drho[l] += m[j] * v_dot_grad;
+          } else if constexpr (Cont == Continuity::volume) {
+            // The volume-weighted form reads a neighbour of another material only if that one
+            // is the denser: the gas or air beside a moving solid expands or compresses with
+            // it, but a stiff solid must not read the air's motion as its own strain.
+            drho[l] += !interface || rho[j] > rho_i ? rho_i * m[j] * inv_rho[j] * v_dot_grad : 0.0;
+          }
+          const double mu_l = max_mu[l];
+          max_mu[l] = std::max(mu_l, -mu * inside);
+          inside_count[l] += inside;
         }
-        for (int a = 0; a < D; ++a) P.dv_dt[i][a] = dv[a];
-        P.de_dt[i] = sum_de;
-        P.drho_dt[i] = sum_drho;
-        P.max_mu[i] = largest_mu;
-        P.neighbour_count[i] = static_cast<int>(count);
       }
+      };
+      with_flags(pairs, periodic.near_face(P.x[i], reach), uniform_h, one_material);
+      double dv[3] = {}, sum_de = 0.0, sum_drho = 0.0, largest_mu = 0.0, count = 0.0;
+      for (int l = 0; l < L; ++l) {
+        dv[0] += dv0[l], dv[1] += dv1[l], dv[2] += dv2[l];
+        sum_de += de[l], sum_drho += drho[l], count += inside_count[l];
+        largest_mu = std::max(largest_mu, max_mu[l]);
+      }
+      for (int a = 0; a < D; ++a) P.dv_dt[i][a] = dv[a];
+      P.de_dt[i] = sum_de;
+      P.drho_dt[i] = sum_drho;
+      P.max_mu[i] = largest_mu;
+      P.neighbour_count[i] = static_cast<int>(count);
     }
   }
 }
