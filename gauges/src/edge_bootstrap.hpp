@@ -13,8 +13,9 @@
 namespace stresswave::gauges::detail {
 
 // `raw` from `repick` on `trace`; `gate` is the exceedance that finds the edge. The raw pick is
-// returned unchanged where the edge has no rising line or starts at the search window's first
-// sample; a no_pick where fewer than half the resampled records give a pick.
+// returned unchanged where the edge is one sample long or starts at the search window's first
+// sample; a no_pick where the edge is not resolved (edge_line.hpp) or fewer than half the
+// resampled records give a pick.
 Pick correct_on_edge_model(const Trace& trace, const PickWindow& window, const ExceedanceParams& gate,
                            const Pick& raw, const std::function<Pick(const Trace&)>& repick);
 

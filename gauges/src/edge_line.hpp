@@ -4,6 +4,7 @@
 // past the first exceedance, and its foot, where it meets the baseline.
 #include <cstddef>
 #include <optional>
+#include <string>
 
 #include "search_range.hpp"
 
@@ -20,5 +21,25 @@ struct EdgeLine {
 
 // None where the trace is already over 2 sigma at the search start.
 std::optional<EdgeLine> fit_edge(const Trace& trace, const SearchRange& range, std::size_t hit);
+
+// The mean of sign * (x - baseline) over the lead-in in units of its noise (below); none where
+// the noise window or the lead-in is too short to tell.
+std::optional<double> lead_in_excess(const Trace& trace, const PickWindow& window, const SearchRange& range,
+                                     const EdgeLine& edge);
+constexpr double kLeadInLimit = 3.0;
+
+// Why the edge is not resolved, or none where it is: the line's model holds the baseline up to
+// its foot, and an edge without a rising line is one sample long. Not resolved: an edge without
+// a rising line whose exceedance is not the sample after `before` (neither a line nor one
+// sample: a pulse that barely reaches the gate), or a lead-in that is not the baseline. The
+// lead-in is the n samples before the foot (before the sample after `before` for an edge of
+// one sample; n the edge fit's length, at least 16, at most a quarter of the noise window); its
+// mean of sign * (x - baseline), in units of the rms of the n-sample means of the noise window
+// (which counts the noise's correlation, pick-up included), is about N(0, 1) where the model
+// holds. Over 3 (one-sided, 0.13 % of resolved edges) it rejects the model: the signal stood
+// above the baseline before the foot. Not tested where the noise window or the lead-in is too
+// short.
+std::optional<std::string> unresolved_edge(const Trace& trace, const PickWindow& window, const SearchRange& range,
+                                           const EdgeLine& edge, std::size_t hit);
 
 }  // namespace stresswave::gauges::detail

@@ -1,10 +1,13 @@
 // The stated uncertainties against the true errors on the coverage study's records (a small
 // sample of them): a right sigma covers the error in 68.3 % of picks at 1 sigma and 95.4 % at
-// 2 sigma. Of 96 picks, the bounds below hold for a right sigma but for chances under 0.1 %
-// each (binomial); a sigma half as large (38 % and 68 %) or twice as large (95 % at 1 sigma)
-// falls outside them.
+// 2 sigma. The bounds are the binomial's for the number of picks, each broken by a right sigma
+// with a chance under 0.1 %; of about 90 picks a sigma half as large (38 % and 68 %) or twice as
+// large (95 % at 1 sigma) falls outside them. A picker may decline a record whose edge it does
+// not resolve (docs/equations.md), but not many: at most an eighth of them.
 #include <cmath>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -15,6 +18,19 @@ namespace {
 
 constexpr int kTrials = 96;  // eight turns of the study's 12 kinds of record
 constexpr double kSnr = 20.0;
+constexpr double kChance = 1e-3;
+
+// The least count k with P(X < k) <= kChance and the greatest with P(X > k) <= kChance, X binomial.
+std::pair<int, int> binomial_bounds(int n, double p) {
+  std::vector<double> pmf(n + 1);
+  for (int k = 0; k <= n; ++k)
+    pmf[k] = std::exp(std::lgamma(n + 1.0) - std::lgamma(k + 1.0) - std::lgamma(n - k + 1.0) + k * std::log(p) +
+                      (n - k) * std::log1p(-p));
+  int low = 0, high = n;
+  for (double below = 0.0; below + pmf[low] <= kChance; ++low) below += pmf[low];
+  for (double above = 0.0; above + pmf[high] <= kChance; --high) above += pmf[high];
+  return {low, high};
+}
 
 class StatedUncertainty : public ::testing::TestWithParam<PickMethod> {};
 
@@ -24,21 +40,36 @@ TEST_P(StatedUncertainty, CoversTheTrueErrorAsOften) {
   for (int k = 0; k < kTrials; ++k) {
     const double truth = test::coverage_truth(k);
     const Pick p = pick_onset(m, test::coverage_record(m, kSnr, k, truth), test::coverage_window(), {});
-    ASSERT_TRUE(p.ok()) << "trial " << k << ": " << p.reason;
+    if (!p.ok()) {
+      EXPECT_NE(p.reason.find("not resolved"), std::string::npos) << "trial " << k << ": " << p.reason;
+      continue;
+    }
     const double error = std::abs(p.onset_s - truth);
     ++picks;
     one += error <= p.uncertainty_s;
     two += error <= 2.0 * p.uncertainty_s;
   }
-  EXPECT_GE(one, 50) << "of " << picks << " within 1 sigma";
-  EXPECT_LE(one, 80) << "of " << picks << " within 1 sigma";
-  EXPECT_GE(two, 82) << "of " << picks << " within 2 sigma";
+  ASSERT_GE(picks, kTrials - kTrials / 8);
+  const auto [one_low, one_high] = binomial_bounds(picks, 0.683);
+  const int two_low = binomial_bounds(picks, 0.954).first;  // no upper one: all 96 has a chance of 1 %
+  EXPECT_GE(one, one_low) << "of " << picks << " within 1 sigma";
+  EXPECT_LE(one, one_high) << "of " << picks << " within 1 sigma";
+  EXPECT_GE(two, two_low) << "of " << picks << " within 2 sigma";
 }
 
 INSTANTIATE_TEST_SUITE_P(Pickers, StatedUncertainty,
                          ::testing::Values(PickMethod::threshold, PickMethod::sta_lta, PickMethod::aic,
                                            PickMethod::step),
                          [](const ::testing::TestParamInfo<PickMethod>& info) { return method_name(info.param); });
+
+TEST(BinomialBounds, OfNinetySixPicks) {
+  // Of 96: 1 sigma 51..79 (a halved sigma's 38 % is 36, a doubled one's 95 % is 91); 2 sigma 84
+  // and up (a halved sigma's 68 % is 65); of 84 (an eighth declined): 44..70 and 73 and up.
+  EXPECT_EQ(binomial_bounds(96, 0.683), std::make_pair(51, 79));
+  EXPECT_EQ(binomial_bounds(96, 0.954), std::make_pair(84, 96));
+  EXPECT_EQ(binomial_bounds(84, 0.683), std::make_pair(44, 70));
+  EXPECT_EQ(binomial_bounds(84, 0.954).first, 73);
+}
 
 }  // namespace
 }  // namespace stresswave::gauges

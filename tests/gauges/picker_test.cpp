@@ -49,19 +49,24 @@ class PickerOnKnownOnsets : public ::testing::TestWithParam<Case> {};
 
 TEST_P(PickerOnKnownOnsets, ErrorAndStatedUncertainty) {
   const Case c = GetParam();
-  int covered = 0;
+  int covered = 0, picks = 0;
   const int seeds = 40;
   for (int seed = 0; seed < seeds; ++seed) {
     const Trace t = c.method == PickMethod::step ? pin_step(c.snr, 100 + seed) : pulse(c.snr, 100 + seed);
     const Pick p = pick_onset(c.method, t, quiet_then_search(), {});
-    ASSERT_TRUE(p.ok()) << p.reason;
+    if (!p.ok()) {  // an edge the picker does not resolve (docs/equations.md)
+      EXPECT_NE(p.reason.find("not resolved"), std::string::npos) << "seed " << seed << ": " << p.reason;
+      continue;
+    }
+    ++picks;
     EXPECT_EQ(p.method, method_name(c.method));
     const double error = p.onset_s - kOnset;
     EXPECT_LT(std::abs(error), c.max_error_s) << "seed " << seed;
     EXPECT_GT(p.uncertainty_s, 0.0);
     covered += std::abs(error) <= 2.0 * p.uncertainty_s;
   }
-  EXPECT_GE(covered, c.coverage * seeds);
+  EXPECT_GE(picks, seeds - seeds / 10);
+  EXPECT_GE(covered, c.coverage * picks);
 }
 
 // Error bounds from the study in data/traces/README.md (pick error against SNR). A right sigma
