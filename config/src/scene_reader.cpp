@@ -196,14 +196,46 @@ void read_region(TomlReader& t, const std::string& name, Scene& scene) {
                                   sim::eos_name(eos), scene.materials[r.material].name, sim::max_density(eos)));
   const sim::Extent box = sim::bounding_box(r.shape, dim);
   const double tol = 1e-9 * (scene.domain_upper[0] - scene.domain_lower[0]);
-  // A shape may cross the axis or mirror plane y = 0: only its part at y >= 0 is filled.
-  const bool mirrored_axis = scene.geometry == sim::Geometry::axisymmetric || scene.mirror_y;
+  // A shape may cross the axis or a mirror plane x_k = 0: only its part at x_k >= 0 is filled.
   for (int k = 0; k < dim; ++k)
-    if ((box.lower[k] < scene.domain_lower[k] - tol && !(mirrored_axis && k == 1)) ||
+    if ((box.lower[k] < scene.domain_lower[k] - tol && !(scene.mirror[k] || (k == 1 && scene.geometry == sim::Geometry::axisymmetric))) ||
         box.upper[k] > scene.domain_upper[k] + tol)
       t.fail("shape", fmt::format("reaches outside the domain on axis {} ([{:g}, {:g}] against the domain's [{:g}, {:g}])",
                                   k, box.lower[k], box.upper[k], scene.domain_lower[k], scene.domain_upper[k]));
   scene.regions.push_back(std::move(r));
+}
+
+// domain.mirror: the axes whose plane x_a = 0 is a symmetry plane; it must be the domain's lower
+// face on that axis (the particles lie on its side x_a >= 0) and not periodic. domain.mirror_y
+// (2D) is mirror = ["y"].
+void read_mirror(TomlReader& d, Scene& scene) {
+  const int dim = scene.dimension;
+  const std::vector<std::string> names{"x", "y", "z"};
+  std::vector<std::string> listed = d.has("mirror") ? d.strings("mirror") : std::vector<std::string>{};
+  for (const auto& axis : listed) {
+    const auto it = std::find(names.begin(), names.end(), axis);
+    if (it == names.end())
+      d.fail("mirror", fmt::format("names the axis \"{}\"; allowed: \"x\", \"y\", \"z\"", axis));
+    const int a = static_cast<int>(it - names.begin());
+    if (a >= dim)
+      d.fail("mirror", fmt::format("names the axis {} of a {}D scene; allowed: the first {} of x, y, z", axis, dim, dim));
+    if (scene.mirror[a]) d.fail("mirror", fmt::format("names the axis {} twice; allowed: each axis once", axis));
+    scene.mirror[a] = true;
+  }
+  if (d.boolean_or("mirror_y", false)) {
+    if (dim != 2 || scene.domain_lower[1] != 0.0)
+      d.fail("mirror_y", "needs dimension = 2 and lower[1] = 0 (the mirror is the plane y = 0)");
+    scene.mirror[1] = true;
+  }
+  for (int a = 0; a < dim; ++a) {
+    if (!scene.mirror[a]) continue;
+    if (scene.domain_lower[a] != 0.0)
+      d.fail("mirror", fmt::format("puts a plane at {} = 0, but the domain's lower face on that axis is at {:g} m; "
+                                   "allowed: lower[{}] = 0 (a mirror is the plane through the origin at the lower face)",
+                                   names[a], scene.domain_lower[a], a));
+    if (scene.periodic[a])
+      d.fail("mirror", fmt::format("mirrors the periodic axis {}; allowed: an axis that is not periodic", names[a]));
+  }
 }
 
 void read_sph(TomlReader t, Scene& scene) {
@@ -302,9 +334,7 @@ LoadedScene read_scene(const std::string& path, const std::vector<std::string>& 
   for (int k = 0; k < dim; ++k)
     if (scene.domain_upper[k] <= scene.domain_lower[k]) d.fail("upper", "must exceed lower on every axis");
   scene.periodic = d.has("periodic") ? d.booleans("periodic", dim) : std::vector<bool>(dim, false);
-  scene.mirror_y = d.boolean_or("mirror_y", false);
-  if (scene.mirror_y && (dim != 2 || scene.domain_lower[1] != 0.0))
-    d.fail("mirror_y", "needs dimension = 2 and lower[1] = 0 (the mirror is the plane y = 0)");
+  read_mirror(d, scene);
   if (scene.geometry == sim::Geometry::axisymmetric && scene.domain_lower[1] < 0.0)
     d.fail("lower", "reaches below the axis; allowed: lower[1] >= 0 (y is the radius in an axisymmetric scene)");
   d.finish();

@@ -129,6 +129,8 @@ std::optional<ShadowgraphRequest> read_shadowgraph(TomlReader& top, const toml::
   out.scene = scene;
   sim::ShadowgraphSettings& s = out.settings;
   s.geometry = scene.geometry;
+  s.mirror_y = scene.dimension == 3 && scene.mirror[1];  // the snapshot's planes (a plane x = 0 is not seen along z)
+  s.mirror_z = scene.dimension == 3 && scene.mirror[2];
   const auto lower = t.numbers("lower", 2), upper = t.numbers("upper", 2);
   for (int k = 0; k < 2; ++k)
     if (!(upper[k] > lower[k]))

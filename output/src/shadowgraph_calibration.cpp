@@ -63,7 +63,7 @@ SceneSpecimen scene_specimen(const sim::Scene& scene) {
     return out;
   }
   const sim::Box& b = **outer;
-  const bool mirrored = (scene.geometry == sim::Geometry::axisymmetric || scene.mirror_y) && b.lower[1] == 0.0;
+  const bool mirrored = (scene.geometry == sim::Geometry::axisymmetric || scene.mirror[1]) && b.lower[1] == 0.0;
   const double y_low = mirrored ? -b.upper[1] : b.lower[1];
   out.polygon_mm = {{b.lower[0] * 1e3, y_low * 1e3},
                     {b.upper[0] * 1e3, y_low * 1e3},

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <numbers>
 #include <stdexcept>
+#include <type_traits>
 
 #include <fmt/format.h>
 
@@ -14,94 +15,121 @@ namespace {
 
 // The radius a ring's planar mass and hoop term use: y, but not below a tenth of h0, so that a
 // ring that reaches the axis keeps a finite planar mass and divergence.
-double radius(const Particles<2>& P, std::size_t i) { return std::max(P.x[i][1], 0.1 * P.h0[i]); }
+template <int D>
+double radius(const Particles<D>& P, std::size_t i) {
+  return std::max(P.x[i][1], 0.1 * P.h0[i]);
+}
+
+// Particle k of P made its own mirror image in the planes of the mask: the components of every
+// vector along a mirrored axis change sign, and of every symmetric tensor the off-diagonal
+// components with exactly one mirrored index (a reflection in x_a = 0 is diag(..., -1, ...)).
+template <int D>
+void make_image(Particles<D>& P, std::size_t k, unsigned planes) {
+  const auto flipped = [planes](int a) { return (planes >> a & 1u) != 0; };
+  Particles<D>::for_each_field(P, [&](const FieldInfo&, auto& field) {
+    using T = typename std::decay_t<decltype(field)>::value_type;
+    if constexpr (std::is_same_v<T, Vec<D>>) {
+      for (int a = 0; a < D; ++a)
+        if (flipped(a)) field[k][a] = -field[k][a];
+    } else if constexpr (std::is_same_v<T, Vec<6>>) {
+      if (flipped(0) != flipped(1)) field[k][Stress::xy] = -field[k][Stress::xy];
+      if (flipped(0) != flipped(2)) field[k][Stress::xz] = -field[k][Stress::xz];
+      if (flipped(1) != flipped(2)) field[k][Stress::yz] = -field[k][Stress::yz];
+    }
+  });
+}
 
 }  // namespace
 
-AxisMirror::AxisMirror(Particles<2>& P, bool rings, Continuity continuity) : rings_(rings), ring_mass_(P.m) {
+template <int D>
+AxisMirror<D>::AxisMirror(Particles<D>& P, std::array<bool, D> planes, bool rings, Continuity continuity)
+    : planes_(planes), rings_(rings), ring_mass_(P.m) {
   if (!rings_) return;
-  terms_.kernel_normaliser = continuity != Continuity::summation;
-  normaliser_.resize(P.size());
-  for (std::size_t i = 0; i < P.size(); ++i) {
-    P.m[i] = ring_mass_[i] / (2.0 * std::numbers::pi * radius(P, i));
-    normaliser_[i] = radius(P, i);  // until the first evaluation gives R
+  if constexpr (D == 2) {
+    terms_.kernel_normaliser = continuity != Continuity::summation;
+    normaliser_.resize(P.size());
+    for (std::size_t i = 0; i < P.size(); ++i) {
+      P.m[i] = ring_mass_[i] / (2.0 * std::numbers::pi * radius(P, i));
+      normaliser_[i] = radius(P, i);  // until the first evaluation gives R
+    }
+  } else {
+    throw std::logic_error("rings need a 2D scene");
   }
 }
 
-void AxisMirror::reflect(Particles<2>& P) const {
-  for (std::size_t i = 0; i < P.size(); ++i)
-    if (P.x[i][1] < 0.0) {
-      P.x[i][1] = -P.x[i][1];
-      P.v[i][1] = -P.v[i][1];
-    }
+template <int D>
+void AxisMirror<D>::reflect(Particles<D>& P) const {
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    unsigned crossed = 0;
+    for (int a = 0; a < D; ++a)
+      if (planes_[a] && P.x[i][a] < 0.0) crossed |= 1u << a;
+    if (crossed) make_image(P, i, crossed);
+  }
 }
 
-Particles<2>& AxisMirror::mirror(Particles<2>& P, bool choose_ghosts, double skin) {
+template <int D>
+Particles<D>& AxisMirror<D>::mirror(Particles<D>& P, bool choose_ghosts, double skin) {
   const std::size_t n = P.size();
   for (std::size_t i = 0; i < n; ++i) {
-    if (!(P.x[i][1] >= 0.0))
-      throw std::runtime_error(fmt::format("particle {} is below the mirror (y = {:.3g} m)", i, P.x[i][1]));
-    if (rings_) P.m[i] = ring_mass_[i] / (2.0 * std::numbers::pi * radius(P, i));
+    for (int a = 0; a < D; ++a)
+      if (planes_[a] && !(P.x[i][a] >= 0.0))
+        throw std::runtime_error(fmt::format("particle {} is beyond the mirror on axis {} ({:.3g} m)", i, a, P.x[i][a]));
+    if constexpr (D == 2)
+      if (rings_) P.m[i] = ring_mass_[i] / (2.0 * std::numbers::pi * radius(P, i));
   }
   if (choose_ghosts) {
-    // A ghost at (x, -y) is within h_i + h_j of some particle j while y_i < h_i + h_max; with the
-    // skin, it stays so until the next build.
+    // A ghost in the planes S is within h_i + h_j of some particle j only while x_a < h_i + h_max
+    // on every axis a of S; with the skin, it stays so until the next build. A particle near
+    // several planes has a ghost in each non-empty subset of them.
     const double h_max = *std::max_element(P.h.begin(), P.h.end());
-    ghost_source_.clear();
-    for (std::size_t i = 0; i < n; ++i)
-      if (P.x[i][1] < (1.0 + skin) * (P.h[i] + h_max)) ghost_source_.push_back(i);
-  }
-  Particles<2>& M = mirrored_;
-  M = P;
-  M.resize(n + ghost_source_.size());
-  for (std::size_t g = 0; g < ghost_source_.size(); ++g) {
-    const std::size_t i = ghost_source_[g], k = n + g;
-    M.x[k] = {P.x[i][0], -P.x[i][1]};
-    M.v[k] = {P.v[i][0], -P.v[i][1]};
-    M.rho[k] = P.rho[i];
-    M.e[k] = P.e[i];
-    M.h[k] = P.h[i];
-    M.m[k] = P.m[i];
-    M.h0[k] = P.h0[i];
-    M.material[k] = P.material[i];
-    M.fixed[k] = P.fixed[i];
-    M.alpha[k] = P.alpha[i];
-    M.balsara[k] = P.balsara[i];
-    M.burn_fraction[k] = P.burn_fraction[i];
-    M.damage[k] = P.damage[i];
-    // the reflection y -> -y turns the sign of the shear components with one y index
-    M.stress[k] = P.stress[i];
-    M.stress[k][Stress::xy] = -P.stress[i][Stress::xy];
-    M.stress[k][Stress::yz] = -P.stress[i][Stress::yz];
-  }
-  if (rings_) {
-    const std::size_t total = M.size();
-    for (auto* f : {&terms_.mass_per_radian, &terms_.radius, &terms_.normaliser}) f->resize(total);
-    for (std::size_t k = 0; k < total; ++k) {
-      const std::size_t i = k < n ? k : ghost_source_[k - n];
-      terms_.mass_per_radian[k] = ring_mass_[i] / (2.0 * std::numbers::pi);
-      terms_.radius[k] = radius(P, i);
-      terms_.normaliser[k] = normaliser_[i];
+    ghosts_.clear();
+    for (std::size_t i = 0; i < n; ++i) {
+      unsigned near = 0;
+      for (int a = 0; a < D; ++a)
+        if (planes_[a] && P.x[i][a] < (1.0 + skin) * (P.h[i] + h_max)) near |= 1u << a;
+      for (unsigned s = near; s != 0; s = (s - 1) & near) ghosts_.push_back({i, s});
     }
   }
+  Particles<D>& M = mirrored_;
+  M = P;
+  M.resize(n + ghosts_.size());
+  Particles<D>::for_each_field(M, [&](const FieldInfo&, auto& field) {
+    for (std::size_t g = 0; g < ghosts_.size(); ++g) field[n + g] = field[ghosts_[g].source];
+  });
+  for (std::size_t g = 0; g < ghosts_.size(); ++g) make_image(M, n + g, ghosts_[g].planes);
+  if constexpr (D == 2)
+    if (rings_) {
+      const std::size_t total = M.size();
+      for (auto* f : {&terms_.mass_per_radian, &terms_.radius, &terms_.normaliser}) f->resize(total);
+      for (std::size_t k = 0; k < total; ++k) {
+        const std::size_t i = k < n ? k : ghosts_[k - n].source;
+        terms_.mass_per_radian[k] = ring_mass_[i] / (2.0 * std::numbers::pi);
+        terms_.radius[k] = radius(P, i);
+        terms_.normaliser[k] = normaliser_[i];
+      }
+    }
   return M;
 }
 
-void AxisMirror::summation_density(Particles<2>& P, const ClusterList& clusters, ClustersInSupport* in_support) {
+template <int D>
+void AxisMirror<D>::summation_density(Particles<D>& P, const ClusterList& clusters, const Periodicity<D>& periodic,
+                                      ClustersInSupport* in_support) {
   const std::size_t n = P.size();
-  Particles<2>& M = mirrored_;
-  sim::summation_density(M, clusters, Periodicity<2>{}, in_support);
+  Particles<D>& M = mirrored_;
+  sim::summation_density(M, clusters, periodic, in_support);
   std::copy(M.rho.begin(), M.rho.begin() + n, P.rho.begin());
-  for (std::size_t g = 0; g < ghost_source_.size(); ++g) M.rho[n + g] = P.rho[ghost_source_[g]];
+  for (std::size_t g = 0; g < ghosts_.size(); ++g) M.rho[n + g] = P.rho[ghosts_[g].source];
 }
 
-void AxisMirror::take_pressure(Particles<2>& P) const {
+template <int D>
+void AxisMirror<D>::take_pressure(Particles<D>& P) const {
   const std::size_t n = P.size();
   std::copy(mirrored_.p.begin(), mirrored_.p.begin() + n, P.p.begin());
   std::copy(mirrored_.c.begin(), mirrored_.c.begin() + n, P.c.begin());
 }
 
-void AxisMirror::take_rates(Particles<2>& P) {
+template <int D>
+void AxisMirror<D>::take_rates(Particles<D>& P) {
   const std::size_t n = P.size();
   for (std::size_t i = 0; i < n; ++i) {
     P.dv_dt[i] = mirrored_.dv_dt[i];
@@ -116,6 +144,13 @@ void AxisMirror::take_rates(Particles<2>& P) {
   if (rings_) std::copy(terms_.next_normaliser.begin(), terms_.next_normaliser.begin() + n, normaliser_.begin());
 }
 
-void AxisMirror::set_normaliser(const std::vector<double>& normaliser) { normaliser_ = normaliser; }
+template <int D>
+void AxisMirror<D>::set_normaliser(const std::vector<double>& normaliser) {
+  normaliser_ = normaliser;
+}
+
+template class AxisMirror<1>;
+template class AxisMirror<2>;
+template class AxisMirror<3>;
 
 }  // namespace stresswave::sim

@@ -1,5 +1,6 @@
 #include "stresswave/sim/simulation.hpp"
 
+#include <array>
 #include <algorithm>
 #include <chrono>
 #include <numeric>
@@ -98,58 +99,46 @@ class Solver {
         periodic_.length[a] = scene.domain_upper[a] - scene.domain_lower[a], periodic_.lower[a] = scene.domain_lower[a];
     rates_ = rate_settings(scene.sph, scene.materials);
     strength_ = !rates_.shear_modulus.empty();
-    if constexpr (D == 2)
-      if (scene.geometry == Geometry::axisymmetric || scene.mirror_y) mirror_.emplace(P_, scene.geometry == Geometry::axisymmetric, scene.sph.continuity);
+    const bool rings = scene.geometry == Geometry::axisymmetric;
+    std::array<bool, D> planes{};
+    for (int a = 0; a < D; ++a) planes[a] = scene.mirror[a] || (rings && a == 1);
+    if (std::find(planes.begin(), planes.end(), true) != planes.end()) mirror_.emplace(P_, planes, rings, scene.sph.continuity);
   }
 
   RunResult run(RunObserver& observer, const RunState* resume);
 
  private:
-  bool mirrored() const {
-    if constexpr (D == 2) return mirror_.has_value();
-    return false;
-  }
   // What the particles weigh: ring masses in axisymmetric runs (P_.m then holds the planar
   // masses that the SPH sums use).
   const std::vector<double>& mass() const {
-    if constexpr (D == 2)
-      if (mirror_) return mirror_->mass();
+    if (mirror_) return mirror_->mass();
     return P_.m;
   }
   // The list is rebuilt only when some particle has used up its skin; the mirror chooses its
   // ghosts at each build, with the same skin, and moves them with their particles in between.
   void find_neighbours() {
     const bool rebuild = neighbours_.stale(P_.x, P_.h, periodic_);
-    if constexpr (D == 2)
-      if (mirror_) sums_ = &mirror_->mirror(P_, rebuild, neighbours_.skin());
+    if (mirror_) sums_ = &mirror_->mirror(P_, rebuild, neighbours_.skin());
     if (rebuild) neighbours_.build(sums_->x, sums_->h, P_.size(), periodic_);
   }
   void evaluate_rates() {
     Particles<D>& S = *sums_;
     const bool summed = rates_.continuity == Continuity::summation;
     if (summed) {
-      if constexpr (D == 2) {
-        if (mirror_) mirror_->summation_density(P_, neighbours_.clusters(), &in_support_);
-        else summation_density(S, neighbours_.clusters(), periodic_, &in_support_);
-      } else {
-        summation_density(S, neighbours_.clusters(), periodic_, &in_support_);
-      }
+      if (mirror_) mirror_->summation_density(P_, neighbours_.clusters(), periodic_, &in_support_);
+      else summation_density(S, neighbours_.clusters(), periodic_, &in_support_);
     }
     update_pressure_and_sound_speed(S, scene_.materials);
     if (strength_) add_shear_to_sound_speed(S, scene_.materials);
-    RingTerms* rings = nullptr;
-    if constexpr (D == 2)
-      if (mirror_) rings = mirror_->ring_terms();
+    RingTerms* rings = mirror_ ? mirror_->ring_terms() : nullptr;
     compute_rates(S, neighbours_.clusters(), rates_, periodic_, summed ? &in_support_ : nullptr, rings);
     double pairs = 0.0;
 #pragma omp parallel for schedule(static) reduction(+ : pairs)
     for (std::size_t i = 0; i < P_.size(); ++i) pairs += S.neighbour_count[i];
     pair_evaluations_ += pairs;
-    if constexpr (D == 2) {
-      if (mirror_) {
-        mirror_->take_pressure(P_);
-        mirror_->take_rates(P_);
-      }
+    if (mirror_) {
+      mirror_->take_pressure(P_);
+      mirror_->take_rates(P_);
     }
   }
   // Half a step of velocity, energy and density; the fixed particles' rates are what the
@@ -192,8 +181,7 @@ class Solver {
         if (periodic_.length[a] > 0.0)
           P_.x[i][a] -= periodic_.length[a] * std::floor((P_.x[i][a] - periodic_.lower[a]) / periodic_.length[a]);
     }
-    if constexpr (D == 2)
-      if (mirror_) mirror_->reflect(P_);
+    if (mirror_) mirror_->reflect(P_);
   }
   // One kick-drift-kick leapfrog step; forces at the new positions use the state predicted
   // with the old rates, then the second half kick uses the new rates.
@@ -295,8 +283,7 @@ class Solver {
     });
     s.arrays.push_back(to_array("neighbours/position_at_build", "m", neighbours_.built_positions()));
     s.arrays.push_back(to_array("neighbours/smoothing_length_at_build", "m", neighbours_.built_smoothing_lengths()));
-    if constexpr (D == 2)
-      if (mirror_ && !mirror_->normaliser().empty()) s.arrays.push_back(to_array("mirror/axis_normaliser", "m", mirror_->normaliser()));
+    if (mirror_ && !mirror_->normaliser().empty()) s.arrays.push_back(to_array("mirror/axis_normaliser", "m", mirror_->normaliser()));
     s.gauges = gauges;
     return s;
   }
@@ -326,12 +313,11 @@ class Solver {
       if (it == s.gauges.end()) throw std::invalid_argument(fmt::format("it lacks the gauge {}", g.name));
       g.time = it->time, g.value = it->value;
     }
-    if constexpr (D == 2)
-      if (mirror_ && !mirror_->normaliser().empty()) {  // R of the last evaluation, which the next one divides by
-        std::vector<double> R;
-        from_array(s, "mirror/axis_normaliser", n, R);
-        mirror_->set_normaliser(R);
-      }
+    if (mirror_ && !mirror_->normaliser().empty()) {  // R of the last evaluation, which the next one divides by
+      std::vector<double> R;
+      from_array(s, "mirror/axis_normaliser", n, R);
+      mirror_->set_normaliser(R);
+    }
     // The lists of the last build, made again on the positions and smoothing lengths of then
     // (the mirror chooses its ghosts on them too): the same clusters, so the same sums. The
     // mirror sets the planar masses for those positions: they are the checkpoint's again after.
@@ -369,7 +355,7 @@ class Solver {
   std::vector<Vec<6>> stress_half_;
   std::vector<double> plastic_strain_half_;
   double pair_evaluations_ = 0.0;
-  std::optional<AxisMirror> mirror_;  // D = 2 only: the axis, or a symmetry plane
+  std::optional<AxisMirror<D>> mirror_;  // the axis, or symmetry planes
   Particles<D>* sums_ = &P_;                 // the set the SPH sums run on
   Vec<D> boundary_impulse_ = Vec<D>::Zero();
   double boundary_work_ = 0.0;
@@ -404,12 +390,11 @@ RunResult Solver<D>::run(RunObserver& observer, const RunState* resume) {
     if (burning_) advance_burn(P_, scene_.materials, t_);
     find_neighbours();
     evaluate_rates();
-    if constexpr (D == 2)
-      if (mirror_ && mirror_->ring_terms()) {  // again, with the axis normaliser R of these positions
-        pair_evaluations_ = 0.0;
-        find_neighbours();
-        evaluate_rates();
-      }
+    if (mirror_ && mirror_->ring_terms()) {  // again, with the axis normaliser R of these positions
+      pair_evaluations_ = 0.0;
+      find_neighbours();
+      evaluate_rates();
+    }
     P_.n_initial = P_.neighbour_count;
     initial_ = totals();
     record_gauges(t_, result.gauges);
@@ -478,7 +463,8 @@ RunResult Solver<D>::run(RunObserver& observer, const RunState* resume) {
   result.mass_error = std::abs(final.mass - initial_.mass) / initial_.mass;
   const double p_scale = std::max({final.momentum_scale, initial_.momentum_scale, 1e-300});
   Vec<D> imbalance = final.momentum - initial_.momentum + boundary_impulse_;
-  if (mirrored()) imbalance[1] = 0.0;  // the mirrored whole (rings, or both halves) has no net y momentum
+  for (int a = 0; a < D; ++a)  // the mirrored whole (rings, or the images) has no net momentum across a plane
+    if (mirror_ && mirror_->mirrors(a)) imbalance[a] = 0.0;
   result.momentum_error = imbalance.norm() / p_scale;
   result.energy_error = std::abs(final.energy - initial_.energy + boundary_work_) / std::abs(initial_.energy);
   const double particle_steps = static_cast<double>(P_.size()) * static_cast<double>(steps_);

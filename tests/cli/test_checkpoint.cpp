@@ -3,8 +3,9 @@
 // for dataset and byte for byte, what an uninterrupted run of the same scene writes. The scene
 // is the free gas surface against PMMA at 0.3 mm (1D, about 700 particles, half a second on
 // one thread), with four snapshots and a gauge, checkpointed every 20 ms of wall time. The
-// SIGKILL test is also done on a scene with a mirror: the spherical Sedov blast (axisymmetric,
-// 800 rings at 25 mm, half a second), whose axis ghosts and normaliser go from step to step.
+// SIGKILL test is also done on scenes with mirrors: the spherical Sedov blast (axisymmetric,
+// 800 rings at 25 mm, half a second), whose axis ghosts and normaliser go from step to step, and
+// the same blast in 3D on an octant with three mirror planes.
 #include <fcntl.h>
 #include <signal.h>
 #include <spawn.h>
@@ -44,6 +45,10 @@ const Scene free_gas = {std::string(STRESSWAVE_SOURCE_DIR) + "/data/scenes/jwl_p
 const Scene sedov_rings = {std::string(STRESSWAVE_SOURCE_DIR) + "/data/scenes/sedov_spherical.toml",
                            {"--set", "sph.spacing=0.025", "--threads", "1"},
                            {"snapshots/00002/position", "snapshots/00002/density"}};
+// 3D, three mirror planes meeting at the blast's centre: their ghosts are chosen at each build.
+const Scene sedov_octant = {std::string(STRESSWAVE_SOURCE_DIR) + "/data/scenes/sedov_octant_3d.toml",
+                            {"--set", "sph.spacing=0.04", "--threads", "1"},
+                            {"snapshots/00002/position", "snapshots/00002/density"}};
 const Scene pmma_corner = {std::string(STRESSWAVE_SOURCE_DIR) + "/data/scenes/pmma_corner.toml",
                            {"--set", "sph.spacing=4e-3", "--set", "scene.t_end=2e-5", "--set", "scene.outputs=[0.0, 1e-5]",
                             "--set", "shadowgraph.times=[1e-5]", "--threads", "1"},
@@ -256,6 +261,11 @@ TEST(Checkpoint, AxisymmetricScenesResumedAfterSigkillGiveTheUninterruptedRunToT
   // that is also domain.mirror_y, and a shadowgraph): around the snapshot at 10 us.
   expect_resumed_after_sigkill_to_the_bit(pmma_corner, uninterrupted(pmma_corner, "corner_reference"),
                                           {0.0, 6.0e-6, 1.2e-5});
+}
+
+TEST(Checkpoint, MirrorPlanesIn3DResumeToTheBit) {
+  expect_resumed_after_sigkill_to_the_bit(sedov_octant, uninterrupted(sedov_octant, "octant_reference"),
+                                          {0.0, 0.035, 0.06});
 }
 
 TEST(Checkpoint, TheViscositySwitchResumesToTheBit) {

@@ -165,6 +165,17 @@ pressure = 1.0e5
                    "regions.right.shape.cylinder");
 }
 
+TEST(SimCommand, RefusesBadMirrorPlanes) {
+  const std::string octant = std::string(STRESSWAVE_SOURCE_DIR) + "/data/scenes/sedov_octant_3d.toml";
+  expect_bad_input("--set 'domain.mirror=[\"w\"]'", "domain.mirror", octant);                // not an axis
+  expect_bad_input("--set 'domain.mirror=[\"x\", \"x\"]'", "domain.mirror", octant);         // twice
+  expect_bad_input("--set 'domain.mirror=[\"y\"]'", "domain.mirror");                       // Sod is 1D
+  expect_bad_input("--set 'domain.lower=[-0.5, 0.0, 0.0]'", "domain.mirror", octant);         // plane not the lower face
+  expect_bad_input("--set 'domain.periodic=[false, false, true]'", "domain.mirror", octant);  // periodic and mirrored
+  expect_bad_input("--set domain.mirror_y=true", "domain.mirror_y", octant);                  // 2D only, as before
+  expect_bad_input("--set 'domain.mirror=\"x\"'", "domain.mirror", octant);                  // not an array
+}
+
 TEST(SimCommand, RefusesBadStrength) {
   const std::string corner = std::string(STRESSWAVE_SOURCE_DIR) + "/data/scenes/pmma_corner.toml";
   expect_bad_input("--set materials.pmma.shear_modulus=-1.0e9", "materials.pmma.shear_modulus", corner);  // negative

@@ -103,7 +103,7 @@ Mismatch planar(const RateSettings& settings, std::size_t n) {
 
 Mismatch axisymmetric(const RateSettings& settings, std::size_t n) {
   Particles<2> P = random_state<2>(n, 17);
-  AxisMirror mirror(P, true, settings.continuity);
+  AxisMirror<2> mirror(P, {false, true}, true, settings.continuity);
   NeighbourCache<2> cache(0.3, NeighbourSearch::cell_list);
   // A first evaluation gives the normaliser R that the second reads (as in the solver).
   for (int pass = 0; pass < 2; ++pass) {

@@ -65,3 +65,8 @@ TEST(ThreadCount, BenchShockTubeAgreesOnOneAndTwoThreads) {
 TEST(ThreadCount, PaperSceneAgreesOnOneAndTwoThreads) {
   expect_thread_independent("pmma_corner.toml", {"sph.spacing=2.5e-3", "scene.t_end=2e-6", "scene.outputs=[2e-6]", "shadowgraph.times=[2e-6]"});
 }
+
+// 3D: the spherical blast on an octant, its three mirror planes' ghosts and ghosts of ghosts.
+TEST(ThreadCount, SedovOctantIn3DAgreesOnOneAndTwoThreads) {
+  expect_thread_independent("sedov_octant_3d.toml", {"sph.spacing=0.04", "scene.t_end=0.03", "scene.outputs=[0.03]"});
+}

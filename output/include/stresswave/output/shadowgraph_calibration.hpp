@@ -30,7 +30,7 @@ imaging::CalibrationParams shadowgraph_calibration(const sim::PixelGrid& grid, i
 // Which points of the scene are PMMA, as a photograph's [specimen] says it: the materials
 // named "pmma" (any case) are PMMA. No PMMA region: the whole field is `uniform` air (the
 // gas). PMMA regions that are boxes, one holding all the others: `polygon_mm` is that box,
-// mirrored about y = 0 when the scene is (axisymmetric, or domain.mirror_y) and the box
+// mirrored about y = 0 when the scene is (axisymmetric, or mirrored at y = 0) and the box
 // starts on y = 0; holes that later regions cut in it (the charge) are left out. Anything
 // else: neither is set (no outline the detector could use without a person's check).
 struct SceneSpecimen {

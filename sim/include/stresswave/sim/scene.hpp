@@ -1,6 +1,7 @@
 #pragma once
 // A scene: everything a simulation needs, as plain named parameters. The command line reads
 // it from a TOML file (config/src/scene_reader.cpp); tests may build one in code. SI units.
+#include <array>
 #include <optional>
 #include <string>
 #include <variant>
@@ -95,7 +96,9 @@ struct Scene {
   std::vector<double> outputs;
   std::vector<double> domain_lower, domain_upper;
   std::vector<bool> periodic;
-  bool mirror_y = false;  // planar 2D: a symmetry plane at y = 0 (axisymmetric scenes always have it)
+  // mirror[a]: a symmetry plane at x_a = 0, the domain's lower face (domain.mirror; mirror_y is
+  // mirror[1] in 2D). Axisymmetric scenes always mirror at the axis y = 0, set here or not.
+  std::array<bool, 3> mirror{};
   SphSettings sph;
   std::vector<Material> materials;
   std::vector<Region> regions;  // in file order; later regions override earlier ones
