@@ -3,6 +3,7 @@
 // exits 1 with its reason and keeps the snapshots it had.
 #include <filesystem>
 #include <fstream>
+#include <regex>
 
 #include <hdf5.h>
 #include <nlohmann/json.hpp>
@@ -85,6 +86,43 @@ TEST(SimCommand, WritesTheContractOutputs) {
   H5Gclose(snapshot);
   EXPECT_EQ(H5Lexists(file, "/snapshots/00002", H5P_DEFAULT), 0);
   H5Fclose(file);
+}
+
+// ParaView reads run.xdmf's DataItems as the HDF5 datasets they name, with the dimensions they
+// state: for a 3D run, positions and velocities N x 3 under an XYZ geometry, the stress N x 6.
+TEST(SimCommand, ThreeDimensionalRunXdmfStatesTheShapeOfEveryDatasetItNames) {
+  const std::string octant = std::string(STRESSWAVE_SOURCE_DIR) + "/data/scenes/sedov_octant_3d.toml";
+  const std::string slab = std::string(STRESSWAVE_SOURCE_DIR) + "/data/scenes/pmma_slab_3d.toml";
+  for (const auto& [scene, settings] :
+       {std::pair{octant, std::string(" --set sph.spacing=0.05 --set scene.t_end=0.01 --set 'scene.outputs=[0.0, 0.01]'")},
+        std::pair{slab, std::string(" --set sph.spacing=4e-3 --set scene.t_end=1e-7 --set 'scene.outputs=[0.0]' "
+                                     "--set 'shadowgraph.times=[1e-7]'")}}) {
+    const fs::path out = fresh_dir("xdmf_3d");
+    const Outcome r = run_stresswave("sim '" + scene + "' --out '" + out.string() + "'" + settings);
+    ASSERT_EQ(r.code, 0) << r.err;
+    const std::string xdmf = slurp(out / "run.xdmf");
+    EXPECT_NE(xdmf.find("GeometryType=\"XYZ\""), std::string::npos);
+    const hid_t file = H5Fopen((out / "run.h5").c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+    ASSERT_GE(file, 0);
+    const std::regex item(R"re(<DataItem Dimensions="([0-9 ]+)"[^>]*>run\.h5:([^<]+)</DataItem>)re");
+    int items = 0, three_columns = 0;
+    for (auto it = std::sregex_iterator(xdmf.begin(), xdmf.end(), item); it != std::sregex_iterator(); ++it, ++items) {
+      const std::string path = (*it)[2];
+      ASSERT_GT(H5Lexists(file, path.c_str(), H5P_DEFAULT), 0) << path;
+      const hid_t set = H5Dopen2(file, path.c_str(), H5P_DEFAULT);
+      const hid_t space = H5Dget_space(set);
+      hsize_t dims[2] = {0, 0};
+      const int rank = H5Sget_simple_extent_dims(space, dims, nullptr);
+      H5Sclose(space);
+      H5Dclose(set);
+      const std::string stated = (*it)[1];
+      EXPECT_EQ(stated, rank == 1 ? std::to_string(dims[0]) : std::to_string(dims[0]) + " " + std::to_string(dims[1])) << path;
+      if (rank == 2 && dims[1] == 3) ++three_columns;
+    }
+    H5Fclose(file);
+    EXPECT_GT(items, 10);
+    EXPECT_GT(three_columns, 1);  // positions and velocities
+  }
 }
 
 TEST(SimCommand, RefusesBadScenesWithOneLine) {

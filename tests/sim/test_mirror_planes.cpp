@@ -115,9 +115,10 @@ TEST(MirrorPlanes, SedovBlastInAnOctantMatchesTheExactRadius) {
                                             radii.exact_late, late));
   EXPECT_NEAR(radii.measured_late, late, 0.03 * late);
   EXPECT_NEAR(radii.measured_early, early, 0.03 * early);
-  // Energy is conserved over the octant's particles (no flux through the planes); what is lost
-  // is the time integration's at the blast's violent start (the axisymmetric blast: 2.5 %).
-  EXPECT_LT(run.result.energy_error, 0.05);
+  // Energy is conserved over the octant's particles (no flux through the planes) to the time
+  // integration's error at the blast's violent start (summed density, as the axisymmetric
+  // blast's 5.2e-4).
+  EXPECT_LT(run.result.energy_error, 1e-3);
   EXPECT_LT(run.result.momentum_error, 1e-12);  // along the planes' normals no total is kept
 }
 
