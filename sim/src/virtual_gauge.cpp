@@ -1,5 +1,6 @@
 #include "stresswave/sim/virtual_gauge.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "stresswave/sim/kernel.hpp"
@@ -30,14 +31,22 @@ std::optional<double> sample_gauge(const Particles<D>& P, const GaugeSpec& gauge
   return sum / weight;
 }
 
-std::optional<double> arrival_time(const GaugeTrace& trace, double fraction) {
-  if (trace.value.empty()) return std::nullopt;
+std::optional<double> arrival_time(const GaugeTrace& trace, double gate) {
+  const auto& v = trace.value;
+  if (v.empty()) return std::nullopt;
+  const auto departure = [&](std::size_t k) { return std::abs(v[k] - v.front()); };
   double largest = 0.0;
-  for (double v : trace.value) largest = std::max(largest, std::abs(v - trace.value.front()));
+  for (std::size_t k = 0; k < v.size(); ++k) largest = std::max(largest, departure(k));
   if (largest <= 0.0) return std::nullopt;
-  for (std::size_t k = 0; k < trace.value.size(); ++k)
-    if (std::abs(trace.value[k] - trace.value.front()) >= fraction * largest) return trace.time[k];
-  return std::nullopt;
+  std::size_t k = 0;
+  while (departure(k) < gate * largest) ++k;
+  while (k + 1 < v.size() && departure(k + 1) >= departure(k)) ++k;  // up to the first pulse's peak
+  const double half = 0.5 * departure(k);
+  std::size_t j = 0;
+  while (departure(j) < half) ++j;
+  if (j == 0) return trace.time.front();
+  const double a = departure(j - 1), b = departure(j);
+  return trace.time[j - 1] + (half - a) / (b - a) * (trace.time[j] - trace.time[j - 1]);
 }
 
 const char* gauge_unit(const std::string& quantity) {

@@ -14,9 +14,15 @@ namespace stresswave::sim {
 template <int D>
 std::optional<double> sample_gauge(const Particles<D>& particles, const GaugeSpec& gauge);
 
-// The first time the trace departs from its initial value by `fraction` of its largest
-// departure; nothing for a trace that never moves.
-std::optional<double> arrival_time(const GaugeTrace& trace, double fraction = 0.1);
+// The arrival of the first pulse: the time the trace's departure from its initial value first
+// reaches half of the first pulse's peak, interpolated between samples. The first pulse is the
+// first departure beyond `gate` of the record's largest one, followed to its first extremum, so
+// that later and larger waves (the tension behind it, reflections) do not set its level. Half
+// the peak, because the kernel and the viscosity spread a jump about where it is: a front
+// smeared symmetrically reaches half its height where the sharp front would stand (the foot
+// runs ahead by the smearing's width, which shrinks only as the spacing does). Nothing for a
+// trace that never moves.
+std::optional<double> arrival_time(const GaugeTrace& trace, double gate = 0.1);
 
 // The unit of a gauge quantity (Pa, kg/m3, m/s).
 const char* gauge_unit(const std::string& quantity);
