@@ -1,9 +1,8 @@
 #!/usr/bin/env python3
-"""One gauge's trace from several `stresswave sim` runs on one chart (pressure in MPa against time
-in us), each run's arrival from its summary.json marked, and the experiment's arrival if given.
+"""One pressure gauge's trace from several `stresswave sim` runs on one chart (MPa against time in
+us), and the experiment's arrival if given.
 Usage: plot_piezo_traces.py OUT.png DIR:LABEL [DIR:LABEL ...] [--gauge NAME] [--experiment-us T]"""
 import argparse
-import json
 import os
 import sys
 
@@ -29,12 +28,7 @@ def main():
         with h5py.File(os.path.join(folder, "run.h5"), "r") as f:
             t = f[f"gauges/{args.gauge}/time"][:] * 1e6
             p = f[f"gauges/{args.gauge}/value"][:] * 1e-6
-        line, = ax.plot(t, p, lw=1.2, label=label)
-        with open(os.path.join(folder, "summary.json")) as f:
-            arrival = json.load(f)["gauges"][args.gauge].get("arrival_s")
-        if arrival is not None:
-            ax.axvline(arrival * 1e6, color=line.get_color(), ls=":", lw=1.0,
-                       label=f"{label}: arrival {arrival * 1e6:.2f} us")
+        ax.plot(t, p, lw=1.2, label=label)
     if args.experiment_us is not None:
         ax.axvline(args.experiment_us, color="k", ls="--", lw=1.0, label=f"experiment: {args.experiment_us:g} us")
     ax.set_xlabel("time after firing (us)")
