@@ -2,8 +2,9 @@
 // sample of them): a right sigma covers the error in 68.3 % of picks at 1 sigma and 95.4 % at
 // 2 sigma. The bounds are the binomial's for the number of picks, each broken by a right sigma
 // with a chance under 0.1 %; of about 90 picks a sigma half as large (38 % and 68 %) or twice as
-// large (95 % at 1 sigma) falls outside them. A picker may decline a record whose edge it does
-// not resolve (docs/equations.md), but not many: at most an eighth of them.
+// large (95 % at 1 sigma) falls outside them. Every picker at SNR 20, the threshold picker and
+// AIC also at SNR 10. A picker may decline a record whose edge it does not resolve
+// (docs/equations.md), but not many: at most an eighth of them at SNR 20, a quarter at SNR 10.
 #include <cmath>
 #include <string>
 #include <utility>
@@ -17,7 +18,6 @@ namespace stresswave::gauges {
 namespace {
 
 constexpr int kTrials = 96;  // eight turns of the study's 12 kinds of record
-constexpr double kSnr = 20.0;
 constexpr double kChance = 1e-3;
 
 // The least count k with P(X < k) <= kChance and the greatest with P(X > k) <= kChance, X binomial.
@@ -32,14 +32,21 @@ std::pair<int, int> binomial_bounds(int n, double p) {
   return {low, high};
 }
 
-class StatedUncertainty : public ::testing::TestWithParam<PickMethod> {};
+struct Cell {
+  PickMethod method;
+  double snr;
+  int max_declined;
+};
+
+class StatedUncertainty : public ::testing::TestWithParam<Cell> {};
 
 TEST_P(StatedUncertainty, CoversTheTrueErrorAsOften) {
-  const PickMethod m = GetParam();
+  const PickMethod m = GetParam().method;
+  const double snr = GetParam().snr;
   int picks = 0, one = 0, two = 0;
   for (int k = 0; k < kTrials; ++k) {
     const double truth = test::coverage_truth(k);
-    const Pick p = pick_onset(m, test::coverage_record(m, kSnr, k, truth), test::coverage_window(), {});
+    const Pick p = pick_onset(m, test::coverage_record(m, snr, k, truth), test::coverage_window(), {});
     if (!p.ok()) {
       EXPECT_NE(p.reason.find("not resolved"), std::string::npos) << "trial " << k << ": " << p.reason;
       continue;
@@ -49,7 +56,7 @@ TEST_P(StatedUncertainty, CoversTheTrueErrorAsOften) {
     one += error <= p.uncertainty_s;
     two += error <= 2.0 * p.uncertainty_s;
   }
-  ASSERT_GE(picks, kTrials - kTrials / 8);
+  ASSERT_GE(picks, kTrials - GetParam().max_declined);
   const auto [one_low, one_high] = binomial_bounds(picks, 0.683);
   const int two_low = binomial_bounds(picks, 0.954).first;  // no upper one: all 96 has a chance of 1 %
   EXPECT_GE(one, one_low) << "of " << picks << " within 1 sigma";
@@ -58,9 +65,15 @@ TEST_P(StatedUncertainty, CoversTheTrueErrorAsOften) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Pickers, StatedUncertainty,
-                         ::testing::Values(PickMethod::threshold, PickMethod::sta_lta, PickMethod::aic,
-                                           PickMethod::step),
-                         [](const ::testing::TestParamInfo<PickMethod>& info) { return method_name(info.param); });
+                         ::testing::Values(Cell{PickMethod::threshold, 20, kTrials / 8},
+                                           Cell{PickMethod::sta_lta, 20, kTrials / 8},
+                                           Cell{PickMethod::aic, 20, kTrials / 8}, Cell{PickMethod::step, 20, kTrials / 8},
+                                           Cell{PickMethod::threshold, 10, kTrials / 4},
+                                           Cell{PickMethod::aic, 10, kTrials / 4}),
+                         [](const ::testing::TestParamInfo<Cell>& info) {
+                           return method_name(info.param.method) + "_snr" +
+                                  std::to_string(static_cast<int>(info.param.snr));
+                         });
 
 TEST(BinomialBounds, OfNinetySixPicks) {
   // Of 96: 1 sigma 51..79 (a halved sigma's 38 % is 36, a doubled one's 95 % is 91); 2 sigma 84
