@@ -24,7 +24,9 @@ EdgeLine line_after(const Trace& trace, const SearchRange& range, std::size_t hi
   gsl_fit_linear(t.data(), 1, x.data(), 1, t.size(), &c0, &c1, &cov00, &cov01, &cov11, &sumsq);
   e.slope = c1;
   if (!(c1 > 0.0)) return e;
-  const double foot = std::clamp(-c0 / c1, -(trace.time(hit) - trace.time(b)), trace.dt_s);
+  e.length_s = trace.time(hit) - trace.time(b);
+  e.foot_at_bound = -c0 / c1 < -e.length_s;
+  const double foot = std::clamp(-c0 / c1, -e.length_s, trace.dt_s);
   e.foot_s = trace.time(b) + foot;
   e.fit_variance_s2 =
       t.size() > 2 ? std::max(0.0, cov00 + 2.0 * foot * cov01 + foot * foot * cov11) / (c1 * c1) : 0.0;

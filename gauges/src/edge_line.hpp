@@ -16,6 +16,8 @@ struct EdgeLine {
   std::size_t last = 0;         // the last sample of the fit
   double slope = 0.0;           // of sign * (x - baseline), per second; <= 0: no rising line
   double foot_s = 0.0;          // the line's foot, kept within the edge's own length before it
+  double length_s = 0.0;        // that length: from `before` to the exceedance
+  bool foot_at_bound = false;   // the line's own foot lies farther back: foot_s is the bound
   double fit_variance_s2 = 0.0; // the foot's variance from the fit's covariance and scatter
 };
 

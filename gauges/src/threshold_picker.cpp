@@ -25,6 +25,13 @@ Pick pick_threshold(const Trace& trace, const PickWindow& window, const Threshol
     return p;
   }
   p.onset_s = edge->foot_s;
+  if (edge->foot_at_bound) {
+    // The line is too flat to place its foot within the edge's own length L before its first
+    // sample: the onset lies somewhere in that length, and the pick, at its far end, is from a
+    // point spread evenly over it L / sqrt(3) away in the rms.
+    p.uncertainty_s = edge->length_s / std::sqrt(3.0);
+    return p;
+  }
   // Noise on the edge moves the foot by about sigma / slope; the fit's scatter adds to it. The
   // foot is a continuous estimate, so the sampling interval adds no term of its own.
   p.uncertainty_s = std::sqrt(std::pow(r.noise.sigma / edge->slope, 2) + edge->fit_variance_s2);
