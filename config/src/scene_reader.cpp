@@ -88,6 +88,15 @@ void read_strength(TomlReader& t, sim::Material& material) {
   if (material.has_strength()) material.yield_stress = yield;
 }
 
+// The artificial stress's epsilon (default 0.3, 0 none), a term of the stress: with strength only.
+void read_artificial_stress(TomlReader& t, sim::Material& material) {
+  if (!t.has("artificial_stress")) return;
+  if (!t.has("shear_modulus"))
+    t.fail("artificial_stress", "needs shear_modulus (Pa) on the same material; allowed: artificial_stress only on a "
+                                "solid with strength");
+  material.artificial_stress = t.number("artificial_stress", Bounds::non_negative());
+}
+
 // The spall strength: a tension the EOS can hold with a real sound speed, on a solid.
 void read_spall(TomlReader& t, sim::Material& material) {
   if (!t.has("spall_stress")) return;
@@ -102,6 +111,7 @@ sim::Material read_material(TomlReader& t, const std::string& name, const Scene&
   sim::Material material{name, read_eos(t)};
   if (t.has("burn")) material.burn = read_burn(t, material, scene);
   read_strength(t, material);
+  read_artificial_stress(t, material);
   read_spall(t, material);
   if (!t.has("p_min")) return material;
   const double deepest = sim::min_pressure(material.eos);

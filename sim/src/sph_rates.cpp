@@ -67,6 +67,9 @@ void rates(Particles<D>& P, const ClusterList& clusters, const ClustersInSupport
   thread_local std::vector<double> own_scale_kept;
   // S / rho (Eq. 9's form) or S / rho^2 (Eq. 8's), per R with rings: xx; yy, xy in 2D; zz, xz, yz in 3D
   thread_local std::vector<double> stress_kept[6];
+  // The artificial stress R (Eq. 8's form, per R with rings), the same components
+  thread_local std::vector<double> artificial_kept[6];
+  thread_local std::vector<Vec<6>> own_artificial_kept;
   own_scale_kept.resize(n);
   double* own_scale = own_scale_kept.data();
   std::vector<double>(&x_j)[D] = x_kept;
@@ -91,7 +94,19 @@ void rates(Particles<D>& P, const ClusterList& clusters, const ClustersInSupport
     if (settings.shear_modulus.empty() || P.stress.size() != n)
       throw std::logic_error("compute_rates: strength needs the materials' shear moduli and the stresses");
     for (int c = 0; c < stress_terms; ++c) lane_component(clusters, P.stress, stress_component[c], stress_kept[c]);
+    own_artificial_kept.resize(n);
+    Vec<6>* own_R = own_artificial_kept.data();  // (bound outside the parallel loop: see above)
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      const double epsilon = settings.artificial_stress.empty() ? 0.0 : settings.artificial_stress[P.material[i]];
+      own_R[i] = epsilon > 0.0 ? artificial_stress<D>(P.stress[i], P.p[i], P.rho[i], epsilon) : Vec<6>::Zero();
+    }
+    for (int c = 0; c < stress_terms; ++c)
+      lane_component(clusters, own_artificial_kept, stress_component[c], artificial_kept[c]);
   }
+  const Vec<6>* own_artificial = own_artificial_kept.data();
+  // f_ij = W(r_ij) / W(dp) = w(r_ij / h_ij) / w(dp / h)
+  const double per_spacing_shape = 1.0 / Kernel::shape(settings.spacing_over_h);
   if constexpr (Extended) {
     lane_copy(clusters, own_scale, 0.0, scale_kept);
     lane_copy(clusters, P.e.data(), 0.0, e_kept);
@@ -117,6 +132,9 @@ void rates(Particles<D>& P, const ClusterList& clusters, const ClustersInSupport
   double* sw[6];
   for (int c = 0; c < 6; ++c) sw[c] = stress_kept[c < stress_terms ? c : 0].data();
   const double *sw_xx = sw[0], *sw_yy = sw[1], *sw_xy = sw[2], *sw_zz = sw[3], *sw_xz = sw[4], *sw_yz = sw[5];
+  double* aw[6];
+  for (int c = 0; c < 6; ++c) aw[c] = artificial_kept[c < stress_terms ? c : 0].data();
+  const double *aw_xx = aw[0], *aw_yy = aw[1], *aw_xy = aw[2], *aw_zz = aw[3], *aw_xz = aw[4], *aw_yz = aw[5];
   const double *x0 = x_j[0].data(), *x1 = x_j[D > 1 ? 1 : 0].data(), *x2 = x_j[D > 2 ? 2 : 0].data();
   const double *v0 = v_j[0].data(), *v1 = v_j[D > 1 ? 1 : 0].data(), *v2 = v_j[D > 2 ? 2 : 0].data();
   const auto [h_min, h_max] = std::minmax_element(P.h.begin(), P.h.end());
@@ -144,7 +162,7 @@ void rates(Particles<D>& P, const ClusterList& clusters, const ClustersInSupport
       if constexpr (Strength)
         for (int c = 0; c < stress_terms; ++c) {  // (as the pressure's weight)
           sw[c][k] = Form == PressureGradient::eq9 ? sw[c][k] * inv_rho[k] : sw[c][k] * inv_rho[k] * inv_rho[k];
-          if constexpr (Rings) sw[c][k] = sw[c][k] * inv_normaliser[k];
+          if constexpr (Rings) sw[c][k] = sw[c][k] * inv_normaliser[k], aw[c][k] = aw[c][k] * inv_normaliser[k];
         }
     }
     // Each thread's particles: a contiguous range of equal work (cluster_lanes.hpp).
@@ -169,6 +187,12 @@ void rates(Particles<D>& P, const ClusterList& clusters, const ClustersInSupport
         }
       const double si_xx = own_sw[0], si_yy = own_sw[1], si_xy = own_sw[2], si_zz = own_sw[3], si_xz = own_sw[4],
                    si_yz = own_sw[5];
+      double own_aw[6] = {};  // R_i, as the lanes' (per R_i with rings)
+      if constexpr (Strength)
+        for (int c = 0; c < stress_terms; ++c)
+          own_aw[c] = Rings ? own_artificial[i][stress_component[c]] * inv_R_i : own_artificial[i][stress_component[c]];
+      const double ai_xx = own_aw[0], ai_yy = own_aw[1], ai_xy = own_aw[2], ai_zz = own_aw[3], ai_xz = own_aw[4],
+                   ai_yz = own_aw[5];
       // Per lane; summed over the lanes at the end.
       double dv0[L] = {}, dv1[L] = {}, dv2[L] = {}, drho[L] = {}, de[L] = {}, max_mu[L] = {}, inside_count[L] = {};
       double div_sum[L] = {}, curl0[L] = {}, curl1[L] = {}, curl2[L] = {};  // sum V_j v_ij . grad W, x grad W
@@ -246,22 +270,31 @@ void rates(Particles<D>& P, const ClusterList& clusters, const ClustersInSupport
           if constexpr (Strength) {
             // The pair's deviatoric term in the pressure's form, t = S_i / (rho_i rho_j) + S_j /
             // (rho_i rho_j) (Eq. 9) or S_i / rho_i^2 + S_j / rho_j^2 (Eq. 8): dv_i += m_j t . grad W.
+            // With it the artificial stress f_ij^4 (R_i + R_j) (Gray, Monaghan and Swift 2001), of
+            // the same form in either pressure gradient, and i's own f_ij^4 R_i in its energy.
             const double keep = interface ? 0.0 : 1.0;
-            const auto pair_term = [&](double s_i, double s_j) {
-              return keep * (Form == PressureGradient::eq9 ? s_i * inv_rho[j] + s_j * inv_rho_i : s_i + s_j);
+            const double f = Kernel::shape(r * (1.0 / h_ij)) * per_spacing_shape;  // (1 / h_ij as in dW/dr: one division)
+            const double f2 = f * f, artificial = keep * (f2 * f2);
+            const auto pair_term = [&](double s_i, double s_j, double a_i, double a_j) {
+              return keep * (Form == PressureGradient::eq9 ? s_i * inv_rho[j] + s_j * inv_rho_i : s_i + s_j) +
+                     artificial * (a_i + a_j);
             };
             // i's own part for its energy (compatible), or half the pair's (Eq. 10)
-            const auto own_term = [&](double s_i, double t) {
-              return Energy == EnergyEquation::eq10 ? 0.5 * t
-                                                    : keep * (Form == PressureGradient::eq9 ? s_i * inv_rho[j] : s_i);
+            const auto own_term = [&](double s_i, double a_i, double t) {
+              return Energy == EnergyEquation::eq10
+                         ? 0.5 * t
+                         : keep * (Form == PressureGradient::eq9 ? s_i * inv_rho[j] : s_i) + artificial * a_i;
             };
             const double dvx = v_i0 - v0[j], dvy = D > 1 ? v_i1 - v1[j] : 0.0, dvz = D > 2 ? v_i2 - v2[j] : 0.0;
-            const double t_xx = pair_term(si_xx, sw_xx[j]);
-            const double t_yy = D > 1 ? pair_term(si_yy, sw_yy[j]) : 0.0, t_xy = D > 1 ? pair_term(si_xy, sw_xy[j]) : 0.0;
-            const double t_zz = D > 2 ? pair_term(si_zz, sw_zz[j]) : 0.0, t_xz = D > 2 ? pair_term(si_xz, sw_xz[j]) : 0.0,
-                         t_yz = D > 2 ? pair_term(si_yz, sw_yz[j]) : 0.0;
-            const double o_xx = own_term(si_xx, t_xx), o_yy = own_term(si_yy, t_yy), o_zz = own_term(si_zz, t_zz),
-                         o_xy = own_term(si_xy, t_xy), o_xz = own_term(si_xz, t_xz), o_yz = own_term(si_yz, t_yz);
+            const double t_xx = pair_term(si_xx, sw_xx[j], ai_xx, aw_xx[j]);
+            const double t_yy = D > 1 ? pair_term(si_yy, sw_yy[j], ai_yy, aw_yy[j]) : 0.0,
+                         t_xy = D > 1 ? pair_term(si_xy, sw_xy[j], ai_xy, aw_xy[j]) : 0.0;
+            const double t_zz = D > 2 ? pair_term(si_zz, sw_zz[j], ai_zz, aw_zz[j]) : 0.0,
+                         t_xz = D > 2 ? pair_term(si_xz, sw_xz[j], ai_xz, aw_xz[j]) : 0.0,
+                         t_yz = D > 2 ? pair_term(si_yz, sw_yz[j], ai_yz, aw_yz[j]) : 0.0;
+            const double o_xx = own_term(si_xx, ai_xx, t_xx), o_yy = own_term(si_yy, ai_yy, t_yy),
+                         o_zz = own_term(si_zz, ai_zz, t_zz), o_xy = own_term(si_xy, ai_xy, t_xy),
+                         o_xz = own_term(si_xz, ai_xz, t_xz), o_yz = own_term(si_yz, ai_yz, t_yz);
             // dv_a/dx_b = -sum_j V_j (v_i - v_j)_a dW/dx_b, read from the same material or a denser
             // one, as the volume-weighted continuity reads its neighbours (a 0/1 factor, not a select:
             // GCC makes a select to zero into conditional updates of the sums, and then leaves the
@@ -344,7 +377,8 @@ void rates(Particles<D>& P, const ClusterList& clusters, const ClustersInSupport
         const double xi = v_i1 * hoop * inv_R_i;
         const double shrink = std::max(-xi, 0.0);
         const double q_over_rho = scale_i * (alpha * c_i * h_i * shrink + beta * h_i * h_i * shrink * shrink);
-        // (with strength the hoop stress is -p + S_thetatheta: the push takes -S_thetatheta / rho_i)
+        // (with strength the hoop stress is -p + S_thetatheta: the push takes -S_thetatheta / rho_i;
+        // no artificial stress, which is a pair's: the hoop direction has no neighbour to clump with)
         const double hoop_pressure = Strength ? P.p[i] * inv_rho_i - P.stress[i][Stress::zz] * inv_rho_i
                                               : P.p[i] * inv_rho_i;
         const double push = (hoop_pressure + q_over_rho) * hoop * inv_R_i;
@@ -426,7 +460,11 @@ void rates_for_geometry(Particles<D>& P, const ClusterList& clusters, const Clus
 RateSettings rate_settings(const SphSettings& sph, const std::vector<Material>& materials) {
   RateSettings s;
   if (std::any_of(materials.begin(), materials.end(), [](const Material& m) { return m.has_strength(); }))
-    for (const Material& m : materials) s.shear_modulus.push_back(m.shear_modulus);
+    for (const Material& m : materials) {
+      s.shear_modulus.push_back(m.shear_modulus);
+      s.artificial_stress.push_back(m.has_strength() ? m.artificial_stress : 0.0);
+    }
+  s.spacing_over_h = 1.0 / sph.h_factor;
   s.pressure_gradient = sph.pressure_gradient;
   s.continuity = sph.continuity;
   s.energy = sph.energy;

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <Eigen/Eigenvalues>
+
 #include "stresswave/sim/kernel.hpp"
 #include "stresswave/sim/strength.hpp"
 
@@ -34,6 +36,20 @@ ReferenceRates<D> reference_rates(const Particles<D>& P, std::size_t first, cons
     for (int a = 0; a < D; ++a)
       for (int b = 0; b < D; ++b) S(a, b) = P.stress[j][index[a][b]];
     return S;
+  };
+  // The artificial stress of Gray, Monaghan and Swift (2001): in the principal frame of the
+  // stress sigma = -p I + S (its D x D block), -epsilon sigma'_k / rho^2 for each tensile
+  // principal stress sigma'_k, 0 for a compressive one, turned back.
+  const auto artificial = [&](std::size_t j) {
+    const double epsilon = s.artificial_stress.empty() ? 0.0 : s.artificial_stress[P.material[j]];
+    const Matrix sigma = deviator(j) - P.p[j] * Matrix::Identity();
+    const Eigen::SelfAdjointEigenSolver<Matrix> principal(sigma);
+    Eigen::Matrix<double, D, 1> R_principal;
+    for (int k = 0; k < D; ++k) {
+      const double sigma_k = principal.eigenvalues()[k];
+      R_principal[k] = sigma_k > 0.0 ? -epsilon * sigma_k / (P.rho[j] * P.rho[j]) : 0.0;
+    }
+    return Matrix(principal.eigenvectors() * R_principal.asDiagonal() * principal.eigenvectors().transpose());
   };
   // R_j from the evaluation before, with rings; 1 in planar geometry.
   const auto R = [&](std::size_t j) { return rings ? rings->normaliser[j] : 1.0; };
@@ -90,10 +106,16 @@ ReferenceRates<D> reference_rates(const Particles<D>& P, std::size_t first, cons
       // The deviatoric stress, as the pressure with S for -p (Gray, Monaghan and Swift 2001):
       // dv_i = m_j (S_i + S_j) / (rho_i rho_j) . grad W (Eq. 9; Eq. 8: S_i / rho_i^2 + S_j / rho_j^2),
       // de_i = -m_j S_i / (rho_i rho_j) : v_ij grad W (compatible; Eq. 10 half the pair's),
-      // each S divided by its R with rings; a contact of two materials passes none.
+      // each S divided by its R with rings; a contact of two materials passes none. With it the
+      // artificial stress f_ij^4 R, f_ij = W(r_ij) / W(dp), dp = h_ij / h_factor: dv_i = m_j
+      // f_ij^4 (R_i + R_j) . grad W, de_i = -m_j f_ij^4 R_i : v_ij grad W, each R divided by its R.
       if (strength && !interface) {
-        const Matrix own_S = eq9 ? deviator(i) / R(i) / (P.rho[i] * P.rho[j]) : deviator(i) / R(i) / (P.rho[i] * P.rho[i]);
-        const Matrix other_S = eq9 ? deviator(j) / R(j) / (P.rho[i] * P.rho[j]) : deviator(j) / R(j) / (P.rho[j] * P.rho[j]);
+        const double f = Kernel::value(r, h_ij) / Kernel::value(s.spacing_over_h * h_ij, h_ij);
+        const double f4 = std::pow(f, 4);
+        const Matrix own_S = (eq9 ? deviator(i) / (P.rho[i] * P.rho[j]) : deviator(i) / (P.rho[i] * P.rho[i])) / R(i) +
+                             f4 * artificial(i) / R(i);
+        const Matrix other_S = (eq9 ? deviator(j) / (P.rho[i] * P.rho[j]) : deviator(j) / (P.rho[j] * P.rho[j])) / R(j) +
+                               f4 * artificial(j) / R(j);
         const Vec<D> dv_S = m_j * (own_S + other_S) * grad_W;
         out.dv_dt[i] += dv_S;
         out.dv_scale[i] += dv_S.norm();
@@ -148,7 +170,8 @@ ReferenceRates<D> reference_rates(const Particles<D>& P, std::size_t first, cons
         const double shrink = std::max(-xi, 0.0);
         const double q_over_rho =
             scale(i) * (s.alpha * P.c[i] * P.h[i] * shrink + s.beta * P.h[i] * P.h[i] * shrink * shrink);
-        // the hoop stress -p + S_thetatheta
+        // the hoop stress -p + S_thetatheta (and no artificial stress: the push is the ring's own
+        // term, with no neighbour in the hoop direction to clump with)
         const double S_hoop = strength ? P.stress[i][Stress::zz] : 0.0;
         const double push = ((P.p[i] - S_hoop) / P.rho[i] + q_over_rho) * hoop_weight / R(i);
         out.dv_dt[i][1] += push;

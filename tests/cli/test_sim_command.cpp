@@ -223,6 +223,8 @@ TEST(SimCommand, RefusesBadStrength) {
   expect_bad_input("--set materials.air.shear_modulus=1.0e9", "materials.air.shear_modulus", corner);  // a gas
   expect_bad_input("--set materials.sep.yield_stress=1.0e8", "materials.sep.yield_stress", corner);  // detonation products
   expect_bad_input("--set 'materials.pmma.shear_modulus=\"stiff\"'", "materials.pmma.shear_modulus", corner);
+  expect_bad_input("--set materials.pmma.artificial_stress=-0.3", "materials.pmma.artificial_stress", corner);  // negative
+  expect_bad_input("--set materials.air.artificial_stress=0.3", "materials.air.artificial_stress", corner);  // no strength
 }
 
 TEST(SimCommand, RefusesBadSpallStrength) {

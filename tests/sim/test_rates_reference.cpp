@@ -5,7 +5,8 @@
 // pressure gradient, continuity and energy forms and viscosity, and each of them once more with
 // the viscosity switch, the Balsara limiter and the artificial conductivity on, and once more with
 // strength (a shear modulus on one of the two materials, random deviatoric stresses: the stress
-// terms of the momentum, energy and hoop push, and the stress rate from the velocity gradient). Random particles with two
+// terms of the momentum, energy and hoop push, and the stress rate from the velocity gradient;
+// the artificial stress, from the tensile principal stresses of -p I + S). Random particles with two
 // materials (the interface terms), tension in some (negative pressures), smoothing lengths
 // spread over a factor of 3, a periodic axis in planar geometry; the axisymmetric scenes on the
 // mirror's ghosts with the axis normaliser of an evaluation before.
@@ -142,6 +143,7 @@ TEST(RatesReference, VectorisedPassesMatchThePlainEquationsForEveryShippedScheme
     with_switch.conductivity_alpha = 1.0;
     RateSettings with_strength = settings;
     with_strength.shear_modulus = {0.0, 3.0};  // the second material a solid
+    with_strength.artificial_stress = {0.0, 0.3};  // with the artificial stress (its default)
     for (const RateSettings& s : {settings, with_switch, with_strength}) {
       Mismatch m;
       if (scene.geometry == Geometry::axisymmetric) m = axisymmetric(s, 1500);
@@ -155,4 +157,13 @@ TEST(RatesReference, VectorisedPassesMatchThePlainEquationsForEveryShippedScheme
     ++schemes;
   }
   EXPECT_GE(schemes, 8);  // the shipped scenes were found
+}
+
+// No shipped scene is 3D: the default scheme there, with strength and the artificial stress.
+TEST(RatesReference, VectorisedPassesMatchThePlainEquationsIn3DWithStrength) {
+  RateSettings with_strength;
+  with_strength.shear_modulus = {0.0, 3.0};
+  with_strength.artificial_stress = {0.0, 0.3};
+  const Mismatch m = planar<3>(with_strength, 2000);
+  EXPECT_LE(m.worst, 1e-12) << m.where;
 }

@@ -132,6 +132,9 @@ struct Material {
   // yield_stress the von Mises flow stress Y (infinite: elastic).
   double shear_modulus = 0.0;
   double yield_stress = std::numeric_limits<double>::infinity();
+  // The artificial stress's epsilon against the tensile instability (docs/equations.md
+  // "Artificial stress"; Gray, Monaghan and Swift 2001): 0 is none; only with strength.
+  double artificial_stress = 0.3;
   // Spall strength (docs/equations.md "Spall"): a particle whose largest principal stress
   // exceeds it fails for good (spall.hpp); infinite: never.
   double spall_stress = std::numeric_limits<double>::infinity();

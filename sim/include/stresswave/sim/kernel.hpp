@@ -31,6 +31,13 @@ struct CubicSpline {
     return sigma * h_power(inv_h) * (a * a * a - 4.0 * b * b * b) * (1.0 / 6.0);
   }
 
+  // w(S) alone, W(r, h) / W(r', h) = w(r / h) / w(r' / h): the artificial stress's ratio f_ij
+  // (docs/equations.md "Artificial stress")
+  static double shape(double s) {
+    const double a = std::max(2.0 - s, 0.0), b = std::max(1.0 - s, 0.0);
+    return (a * a * a - 4.0 * b * b * b) * (1.0 / 6.0);
+  }
+
   // dW/dr (r, h); the gradient is dW/dr * (x_i - x_j) / r. dw/dS = -[(2 - S)+^2 - 4 (1 - S)+^2] / 2.
   static double derivative(double r, double h) {
     const double inv_h = 1.0 / h, s = r * inv_h;

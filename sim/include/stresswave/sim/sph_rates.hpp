@@ -26,6 +26,11 @@ struct RateSettings {
   // fluid), indexed by Particles::material; empty where no material has strength, and then the
   // pair loops are compiled without the deviatoric stress.
   std::vector<double> shear_modulus;
+  // The artificial stress (docs/equations.md "Artificial stress"): each material's epsilon (0:
+  // none), beside shear_modulus, and dp / h of the ratio f_ij = W(r_ij) / W(dp), dp the spacing
+  // the kernel is set for (h / h_factor).
+  std::vector<double> artificial_stress;
+  double spacing_over_h = 1.0 / 1.2;
 };
 
 // A scene's [sph] choices as the rates take them (alpha_min at most alpha), with its materials'

@@ -49,6 +49,15 @@ inline double von_mises(const Vec<6>& S) {
 template <int D>
 void add_shear_to_sound_speed(Particles<D>& P, const std::vector<Material>& materials);
 
+// The artificial stress of Gray, Monaghan and Swift (2001) against the tensile instability
+// (docs/equations.md "Artificial stress"): R = -epsilon sigma'_k / rho^2 along each principal
+// direction k of sigma = -p I + S where that principal stress sigma'_k is a tension, 0 where it
+// is a compression, turned back to x, y, z. The principal frame is that of the axes the pairs
+// have: sigma_xx in 1D, the planar block in 2D (plane strain and rings alike: no pair has a z
+// separation), all of sigma in 3D; the other components of R are 0.
+template <int D>
+Vec<6> artificial_stress(const Vec<6>& deviator, double pressure, double density, double epsilon);
+
 // Wilkins' radial return: S scaled by Y / sqrt(3 J2) where the trial state is past the yield,
 // and the plastic strain grown by (sqrt(3 J2) - Y) / (3 G).
 template <int D>

@@ -1,0 +1,187 @@
+#!/usr/bin/env python3
+"""Writes the two elastic-dynamics scenes of Gray, Monaghan and Swift (2001, "SPH elastic
+dynamics", Comput. Methods Appl. Mech. Engrg. 190, 6641-6662) at a chosen spacing: the
+oscillating plate and the colliding rubber rings (docs/verification.md, "Artificial stress").
+The shipped data/scenes/colliding_rings_2d.toml is this script's output at its default spacing.
+
+    tools/elastic_scenes.py rings --spacing 0.002 > data/scenes/colliding_rings_2d.toml
+    tools/elastic_scenes.py plate --spacing 0.004 > out/plate.toml
+"""
+import argparse
+import math
+
+# The plate: length L, thickness H, Young's modulus E, Poisson's ratio nu, density rho0, the
+# first bending mode's kL = 1.875, h = 1.3 dp (Gray et al. 2001).
+L, H, E, NU, RHO0, KL = 0.2, 0.02, 2.0e6, 0.3975, 1000.0, 1.875
+# The rings: inner and outer radius, centres 2 x 0.041 apart (a gap of 2 mm), each ring at
+# 0.059 c0 towards the other, rubber of E = 1e7 Pa and the same nu (Gray et al. 2001); the
+# density sets only the units of time.
+R_INNER, R_OUTER, CENTRE, RING_SPEED, RING_E = 0.03, 0.04, 0.041, 0.059, 1.0e7
+
+
+def moduli(e):
+    """Bulk and shear modulus from E and nu."""
+    return e / (3.0 * (1.0 - 2.0 * NU)), e / (2.0 * (1.0 + NU))
+
+
+def material(e, epsilon_line):
+    k, g = moduli(e)
+    c0 = math.sqrt(k / RHO0)
+    return c0, f"""[materials.solid]                # linear: p = K (1 - rho0 / rho), K = rho0 c0^2
+eos = "mie_gruneisen"
+rho0 = {RHO0}
+c0 = {c0:.6f}                  # sqrt(K / rho0), K = E / (3 (1 - 2 nu)), E = {e:g} Pa, nu = {NU}
+s = 0.0
+gamma0 = 0.0
+shear_modulus = {g:.6f}        # G = E / (2 (1 + nu))
+{epsilon_line}
+"""
+
+
+def sph_table(spacing, cfl):
+    return f"""[sph]
+spacing = {spacing}
+h_factor = 1.3
+smoothing = "fixed"
+pressure_gradient = "symmetric"
+continuity = "mass"
+energy = "compatible"
+viscosity_alpha = 1.0
+viscosity_beta = 1.0
+dt = "cfl"
+cfl = {cfl}
+"""
+
+
+def mode_shape(x):
+    """The clamped-free beam's first mode, (cos kx - cosh kx) - a (sin kx - sinh kx)."""
+    k = KL / L
+    a = (math.cos(KL) + math.cosh(KL)) / (math.sin(KL) + math.sinh(KL))
+    return (math.cos(k * x) - math.cosh(k * x)) - a * (math.sin(k * x) - math.sinh(k * x))
+
+
+def plate(spacing, tip_speed):
+    c0, solid = material(E, "artificial_stress = 0.3")
+    k = KL / L
+    omega = math.sqrt(E * H**2 * k**4 / (12.0 * RHO0 * (1.0 - NU**2)))
+    period = 2.0 * math.pi / omega
+    t_end = 1.6 * period
+    outputs = ", ".join(f"{t_end * (i + 1) / 160:.6e}" for i in range(160))
+    columns = round(L / spacing)
+    clamped = round(L / 4 / spacing)  # columns of the clamp, about L/4
+    # the lattice at domain.lower + (k + 1/2) spacing: centred in the columns and layers
+    x_low = -(clamped + 6) * spacing
+    y_half = H / 2 + math.ceil(0.6 * L / spacing) * spacing
+    lines = [f"""# The oscillating plate of Gray, Monaghan and Swift (2001): a plate of length L = {L} m and
+# thickness H = {H} m (E = {E:g} Pa, nu = {NU}, rho0 = {RHO0} kg/m3), clamped over L/4 at x < 0
+# between walls of fixed particles, set moving in its first bending mode, v_y = V_f c0 F(x) / F(L), kL = 1.875,
+# V_f = {tip_speed}. Thin-plate theory (plane strain): omega^2 = E H^2 k^4 / (12 rho0 (1 - nu^2)),
+# period {period:.6f} s. Written by tools/elastic_scenes.py (one region per column of particles,
+# each with its column's velocity).
+[scene]
+dimension = 2
+t_end = {t_end:.6e}
+outputs = [{outputs}]
+
+[domain]
+lower = [{x_low:.6g}, {-y_half:.6g}]
+upper = [{L + 0.1 * L:.6g}, {y_half:.6g}]
+""", sph_table(spacing, 0.3), solid, f"""[regions.clamp_upper]               # the clamp: fixed walls of three layers above, below and behind
+material = "solid"
+shape = {{ box = {{ lower = [{-(clamped + 3) * spacing:.6g}, {H / 2}], upper = [0.0, {H / 2 + 3 * spacing:.6g}] }} }}
+density = {RHO0}
+specific_energy = 0.0
+fixed = true
+
+[regions.clamp_lower]
+material = "solid"
+shape = {{ box = {{ lower = [{-(clamped + 3) * spacing:.6g}, {-H / 2 - 3 * spacing:.6g}], upper = [0.0, {-H / 2}] }} }}
+density = {RHO0}
+specific_energy = 0.0
+fixed = true
+
+[regions.clamp_back]
+material = "solid"
+shape = {{ box = {{ lower = [{-(clamped + 3) * spacing:.6g}, {-H / 2}], upper = [{-clamped * spacing:.6g}, {H / 2}] }} }}
+density = {RHO0}
+specific_energy = 0.0
+fixed = true
+
+[regions.clamped]                      # the plate's clamped end, held between the walls
+material = "solid"
+shape = {{ box = {{ lower = [{-clamped * spacing:.6g}, {-H / 2}], upper = [0.0, {H / 2}] }} }}
+density = {RHO0}
+specific_energy = 0.0
+"""]
+    for i in range(columns):
+        x = (i + 0.5) * spacing
+        v = tip_speed * c0 * mode_shape(x) / mode_shape(L)
+        lines.append(f"""[regions.column_{i:03d}]
+material = "solid"
+shape = {{ box = {{ lower = [{i * spacing:.6g}, {-H / 2}], upper = [{(i + 1) * spacing:.6g}, {H / 2}] }} }}
+density = {RHO0}
+specific_energy = 0.0
+velocity = [0.0, {v:.8e}]
+""")
+    return "\n".join(lines)
+
+
+def annulus(cx, points=96):
+    """An annulus as one polygon: the outer circle one way, the inner one back, joined along a
+    slit at y = 0 (no lattice row lies on it: the rows are at half spacings from y = 0)."""
+    outer = [(cx + R_OUTER * math.cos(2 * math.pi * i / points), R_OUTER * math.sin(2 * math.pi * i / points))
+             for i in range(points + 1)]
+    inner = [(cx + R_INNER * math.cos(2 * math.pi * i / points), R_INNER * math.sin(2 * math.pi * i / points))
+             for i in range(points, -1, -1)]
+    return ", ".join(f"[{x:.7f}, {y:.7f}]" for x, y in outer + inner)
+
+
+def rings(spacing, t_end):
+    c0, solid = material(RING_E, "artificial_stress = 0.3          # 0: the rings clump and break up")
+    speed = RING_SPEED * c0
+    outputs = ", ".join(f"{t_end * (i + 1) / 8:.6e}" for i in range(8))
+    half = math.ceil(3.0 * R_OUTER / spacing) * spacing  # the lattice's rows at half spacings from y = 0
+    return "\n".join([f"""# The colliding rubber rings of Gray, Monaghan and Swift (2001): two rings of inner radius
+# {R_INNER} m and outer radius {R_OUTER} m, centres at x = -+{CENTRE} m, each moving towards the other at
+# 0.059 c0 = {speed:.4f} m/s (E = {RING_E:g} Pa, nu = {NU}, rho0 = {RHO0} kg/m3). They meet, bounce and
+# part in tension: without the artificial stress (--set materials.solid.artificial_stress=0)
+# the particles clump and the rings break up. Written by tools/elastic_scenes.py.
+[scene]
+dimension = 2
+t_end = {t_end:.6e}
+outputs = [{outputs}]
+
+[domain]
+lower = [{-half:.6g}, {-half:.6g}]
+upper = [{half:.6g}, {half:.6g}]
+""", sph_table(spacing, 0.3), solid, f"""[regions.left]
+material = "solid"
+shape = {{ polygon = {{ points = [{annulus(-CENTRE)}] }} }}
+density = {RHO0}
+specific_energy = 0.0
+velocity = [{speed:.6f}, 0.0]
+
+[regions.right]
+material = "solid"
+shape = {{ polygon = {{ points = [{annulus(CENTRE)}] }} }}
+density = {RHO0}
+specific_energy = 0.0
+velocity = [{-speed:.6f}, 0.0]
+"""])
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("scene", choices=["plate", "rings"])
+    parser.add_argument("--spacing", type=float)
+    parser.add_argument("--tip-speed", type=float, default=0.01, help="the plate's V_f (tip speed / c0)")
+    parser.add_argument("--t-end", type=float, default=4.0e-3, help="the rings' end time, s")
+    args = parser.parse_args()
+    if args.scene == "plate":
+        print(plate(args.spacing or 0.004, args.tip_speed), end="")
+    else:
+        print(rings(args.spacing or 0.002, args.t_end), end="")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,129 @@
+#!/usr/bin/env python3
+"""Figures of the elastic-dynamics scenes of Gray, Monaghan and Swift (2001) (run.h5 of
+`stresswave sim`; docs/verification.md, "Artificial stress").
+
+usage: plot_elastic_dynamics.py plate OUT.png RUN [RUN ...]
+       plot_elastic_dynamics.py rings OUT.png WITH_RUN WITHOUT_RUN
+
+plate: the deflection of the plate's last tenth (x > 0.9 L) against time, for runs of
+tools/elastic_scenes.py plate at one or more spacings, with thin-plate theory's
+y = A sin(omega t). rings: the particles of both runs at their last snapshot, and the measure
+of clumping (particles whose nearest neighbour is nearer than half the spacing) against time.
+"""
+import math
+import os
+import sys
+
+import h5py
+import matplotlib
+import numpy as np
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from elastic_scenes import E, H, KL, L, NU, RHO0, mode_shape, moduli  # noqa: E402
+from figure_file import save_and_close  # noqa: E402
+
+
+def snapshots(run_dir):
+    with h5py.File(f"{run_dir}/run.h5", "r") as f:
+        for name in sorted(f["snapshots"], key=lambda n: f["snapshots"][n].attrs["time"]):
+            snap = f["snapshots"][name]
+            yield snap.attrs["time"], snap["position"][:]
+
+
+def spacing_of(run_dir):
+    with h5py.File(f"{run_dir}/run.h5", "r") as f:
+        first = f["snapshots"][sorted(f["snapshots"])[0]]
+        mass = first["mass"][:]
+    return math.sqrt(mass.min() / RHO0)
+
+
+def plate(out_png, runs):
+    k = KL / L
+    omega = math.sqrt(E * H**2 * k**4 / (12.0 * RHO0 * (1.0 - NU**2)))
+    period = 2.0 * math.pi / omega
+    c0 = math.sqrt(moduli(E)[0] / RHO0)
+    fig, ax = plt.subplots(figsize=(8, 4.5))
+    for n, run in enumerate(runs):
+        dp = spacing_of(run)
+        t, y = [0.0], [0.0]
+        for time, x in snapshots(run):
+            tip = x[:, 0] > 0.9 * L
+            t.append(time)
+            y.append(x[tip, 1].mean())
+        t, y = np.array(t), np.array(y)
+        down = [i for i in range(1, len(y)) if y[i - 1] > 0 >= y[i]]
+        label = f"SPH, spacing {dp * 1e3:.1f} mm"
+        if len(down) >= 1:
+            i = down[0]
+            half = t[i - 1] + (t[i] - t[i - 1]) * y[i - 1] / (y[i - 1] - y[i])
+            label += f" (first half period {2 * half:.4f} s)"
+        ax.plot(t, y * 1e3, "-", color=f"C{n}", label=label)
+    # thin-plate theory: the mode's mean over x > 0.9 L at V_f c0 / omega amplitude of the tip
+    tip_speed = float(os.environ.get("PLATE_TIP_SPEED", "0.01"))
+    xs = np.linspace(0.9 * L, L, 200)
+    share = np.mean([mode_shape(x) for x in xs]) / mode_shape(L)
+    amplitude = tip_speed * c0 / omega * share
+    ts = np.linspace(0.0, max(ax.get_xlim()[1], period), 400)
+    ax.plot(ts, amplitude * np.sin(omega * ts) * 1e3, "k--", lw=1,
+            label=f"thin-plate theory, T = 2 pi / omega = {period:.4f} s")
+    ax.set_xlabel("t (s)")
+    ax.set_ylabel("deflection of the last tenth (mm)")
+    ax.set_title(f"Oscillating plate (Gray, Monaghan and Swift 2001), V_f = {tip_speed}")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    save_and_close(fig, out_png, 120)
+
+
+def clumped(x, dp):
+    """Particles whose nearest neighbour is nearer than dp / 2 (all pairs, in blocks)."""
+    nearest = np.empty(len(x))
+    for start in range(0, len(x), 1000):
+        block = x[start:start + 1000]
+        d2 = ((block[:, None, :] - x[None, :, :]) ** 2).sum(axis=2)
+        d2[np.arange(len(block)), np.arange(start, start + len(block))] = np.inf
+        nearest[start:start + 1000] = np.sqrt(d2.min(axis=1))
+    return int(np.sum(nearest < 0.5 * dp))
+
+
+def rings(out_png, with_run, without_run):
+    fig = plt.figure(figsize=(12, 4.2))
+    axes = [fig.add_subplot(1, 3, k + 1) for k in range(3)]
+    for n, (run, label) in enumerate(((with_run, "artificial stress 0.3"), (without_run, "none"))):
+        dp = spacing_of(run)
+        t, counts, last = [], [], None
+        for time, x in snapshots(run):
+            count = clumped(x, dp)
+            t.append(time * 1e3)
+            counts.append(count)
+            last = (time, x)
+        time, x = last
+        axes[n].plot(x[:, 0] * 1e3, x[:, 1] * 1e3, ".", ms=1.5, color=f"C{n}")
+        axes[n].set_aspect("equal")
+        axes[n].set_xlabel("x (mm)")
+        axes[n].set_ylabel("y (mm)")
+        axes[n].set_title(f"{label}: t = {time * 1e3:.1f} ms")
+        axes[2].plot(t, counts, "o-", color=f"C{n}", label=f"{label} (spacing {dp * 1e3:.1f} mm)")
+    axes[2].axhline(0.0, color="k", ls="--", lw=1, label="elastic strain of order v/c0: none")
+    axes[2].set_xlabel("t (ms)")
+    axes[2].set_ylabel("particles with a neighbour nearer than dp/2")
+    axes[2].set_title("clumping")
+    axes[2].grid(alpha=0.3)
+    axes[2].legend(fontsize=7)
+    fig.suptitle("Colliding rubber rings (Gray, Monaghan and Swift 2001)")
+    fig.tight_layout()
+    save_and_close(fig, out_png, 120)
+
+
+def main():
+    if len(sys.argv) >= 4 and sys.argv[1] == "plate":
+        plate(sys.argv[2], sys.argv[3:])
+    elif len(sys.argv) == 5 and sys.argv[1] == "rings":
+        rings(sys.argv[2], sys.argv[3], sys.argv[4])
+    else:
+        sys.exit(__doc__)
+
+
+if __name__ == "__main__":
+    main()
