@@ -4,12 +4,16 @@
 
 usage: plot_elastic_dynamics.py plate OUT.png RUN [RUN ...]
        plot_elastic_dynamics.py rings OUT.png WITH_RUN WITHOUT_RUN
+       plot_elastic_dynamics.py map OUT.png STUDY_DIR
 
 plate: the deflection of the plate's last tenth (x > 0.9 L) against time, for runs of
 tools/elastic_scenes.py plate at one or more spacings, with thin-plate theory's
 y = A sin(omega t). rings: the particles of both runs at their last snapshot, and the measure
 of clumping (particles whose nearest neighbour is nearer than half the spacing) against time.
+map: the stability map of data/studies/rings_artificial_stress.toml, the closest pair over the
+spacing at each time for each epsilon and spacing, clumped below 1/2.
 """
+import json
 import math
 import os
 import sys
@@ -58,10 +62,10 @@ def plate(out_png, runs):
         if len(down) >= 1:
             i = down[0]
             half = t[i - 1] + (t[i] - t[i - 1]) * y[i - 1] / (y[i - 1] - y[i])
-            label += f" (first half period {2 * half:.4f} s)"
+            label += f" (period 2 t_0 = {2 * half:.4f} s, t_0 its first zero)"
         ax.plot(t, y * 1e3, "-", color=f"C{n}", label=label)
     # thin-plate theory: the mode's mean over x > 0.9 L at V_f c0 / omega amplitude of the tip
-    tip_speed = float(os.environ.get("PLATE_TIP_SPEED", "0.01"))
+    tip_speed = 0.01  # tools/elastic_scenes.py plate's default V_f
     xs = np.linspace(0.9 * L, L, 200)
     share = np.mean([mode_shape(x) for x in xs]) / mode_shape(L)
     amplitude = tip_speed * c0 / omega * share
@@ -116,9 +120,39 @@ def rings(out_png, with_run, without_run):
     save_and_close(fig, out_png, 120)
 
 
+def stability_map(out_png, study_dir):
+    with open(f"{study_dir}/study.json") as f:
+        study = json.load(f)
+    runs = study["runs"]
+    epsilons = sorted({float(r["settings"]["materials.solid.artificial_stress"]) for r in runs})
+    spacings = sorted({float(r["settings"]["sph.spacing"]) for r in runs}, reverse=True)
+    times = runs[0]["measures"]["closest_pair"]["times"]
+    fig, axes = plt.subplots(1, len(spacings), figsize=(5.5 * len(spacings), 4), squeeze=False)
+    for ax, dp in zip(axes[0], spacings):
+        grid = np.full((len(epsilons), len(times)), np.nan)
+        for r in runs:
+            if float(r["settings"]["sph.spacing"]) == dp:
+                row = epsilons.index(float(r["settings"]["materials.solid.artificial_stress"]))
+                grid[row] = [np.nan if v is None else v for v in r["measures"]["closest_pair"]["values"]]
+        ax.imshow(grid < 0.5, cmap="RdYlGn_r", vmin=-0.5, vmax=1.5, aspect="auto", origin="lower")
+        for a in range(len(epsilons)):
+            for b in range(len(times)):
+                ax.text(b, a, f"{grid[a, b]:.2f}", ha="center", va="center", fontsize=9)
+        ax.set_xticks(range(len(times)), [f"{t * 1e3:g}" for t in times])
+        ax.set_yticks(range(len(epsilons)), [f"{e:g}" for e in epsilons])
+        ax.set_xlabel("t (ms)")
+        ax.set_ylabel("artificial_stress epsilon")
+        ax.set_title(f"spacing {dp * 1e3:g} mm: closest pair / spacing (red: < 0.5, clumped)", fontsize=9)
+    fig.suptitle("Colliding rubber rings: stability map of the artificial stress")
+    fig.tight_layout()
+    save_and_close(fig, out_png, 120)
+
+
 def main():
     if len(sys.argv) >= 4 and sys.argv[1] == "plate":
         plate(sys.argv[2], sys.argv[3:])
+    elif len(sys.argv) == 4 and sys.argv[1] == "map":
+        stability_map(sys.argv[2], sys.argv[3])
     elif len(sys.argv) == 5 and sys.argv[1] == "rings":
         rings(sys.argv[2], sys.argv[3], sys.argv[4])
     else:
