@@ -46,9 +46,10 @@ constexpr double switch_decay = 0.2;
 // form (Libersky and Petschek 1991; Gray, Monaghan and Swift 2001, Eq. 2.6-2.8), and the same
 // pass sums the velocity gradient for dS/dt (Hooke's law with the Jaumann rate). A contact of
 // two materials passes no shear (gas carries none); with rings the hoop stress S_thetatheta adds
-// to the hoop push, with its energy term, as the pressure does.
+// to the hoop push, with its energy term, as the pressure does. Artificial adds the artificial
+// stress (compiled out where no material has it: its kernel ratio costs a strength step a third).
 template <int D, PressureGradient Form, Continuity Cont, EnergyEquation Energy, bool Rings, bool Extended,
-          bool Strength>
+          bool Strength, bool Artificial>
 void rates(Particles<D>& P, const ClusterList& clusters, const ClustersInSupport* in_support,
            const RateSettings& settings, const Periodicity<D>& periodic, RingTerms* rings) {
   const double alpha = settings.alpha, beta = settings.beta, alpha_u = settings.conductivity_alpha;
@@ -94,6 +95,8 @@ void rates(Particles<D>& P, const ClusterList& clusters, const ClustersInSupport
     if (settings.shear_modulus.empty() || P.stress.size() != n)
       throw std::logic_error("compute_rates: strength needs the materials' shear moduli and the stresses");
     for (int c = 0; c < stress_terms; ++c) lane_component(clusters, P.stress, stress_component[c], stress_kept[c]);
+  }
+  if constexpr (Artificial) {
     own_artificial_kept.resize(n);
     Vec<6>* own_R = own_artificial_kept.data();  // (bound outside the parallel loop: see above)
 #pragma omp parallel for schedule(static)
@@ -162,7 +165,8 @@ void rates(Particles<D>& P, const ClusterList& clusters, const ClustersInSupport
       if constexpr (Strength)
         for (int c = 0; c < stress_terms; ++c) {  // (as the pressure's weight)
           sw[c][k] = Form == PressureGradient::eq9 ? sw[c][k] * inv_rho[k] : sw[c][k] * inv_rho[k] * inv_rho[k];
-          if constexpr (Rings) sw[c][k] = sw[c][k] * inv_normaliser[k], aw[c][k] = aw[c][k] * inv_normaliser[k];
+          if constexpr (Rings) sw[c][k] = sw[c][k] * inv_normaliser[k];
+          if constexpr (Rings && Artificial) aw[c][k] = aw[c][k] * inv_normaliser[k];
         }
     }
     // Each thread's particles: a contiguous range of equal work (cluster_lanes.hpp).
@@ -188,7 +192,7 @@ void rates(Particles<D>& P, const ClusterList& clusters, const ClustersInSupport
       const double si_xx = own_sw[0], si_yy = own_sw[1], si_xy = own_sw[2], si_zz = own_sw[3], si_xz = own_sw[4],
                    si_yz = own_sw[5];
       double own_aw[6] = {};  // R_i, as the lanes' (per R_i with rings)
-      if constexpr (Strength)
+      if constexpr (Artificial)
         for (int c = 0; c < stress_terms; ++c)
           own_aw[c] = Rings ? own_artificial[i][stress_component[c]] * inv_R_i : own_artificial[i][stress_component[c]];
       const double ai_xx = own_aw[0], ai_yy = own_aw[1], ai_xy = own_aw[2], ai_zz = own_aw[3], ai_xz = own_aw[4],
@@ -273,17 +277,24 @@ void rates(Particles<D>& P, const ClusterList& clusters, const ClustersInSupport
             // With it the artificial stress f_ij^4 (R_i + R_j) (Gray, Monaghan and Swift 2001), of
             // the same form in either pressure gradient, and i's own f_ij^4 R_i in its energy.
             const double keep = interface ? 0.0 : 1.0;
-            const double f = Kernel::shape(r * (1.0 / h_ij)) * per_spacing_shape;  // (1 / h_ij as in dW/dr: one division)
-            const double f2 = f * f, artificial = keep * (f2 * f2);
+            double artificial = 0.0;
+            if constexpr (Artificial) {
+              const double f = Kernel::shape(r * (1.0 / h_ij)) * per_spacing_shape;  // (1 / h_ij as in dW/dr: one division)
+              const double f2 = f * f;
+              artificial = keep * (f2 * f2);
+            }
+            // (the artificial stress added only when compiled in: a product with its 0 is not folded away)
             const auto pair_term = [&](double s_i, double s_j, double a_i, double a_j) {
-              return keep * (Form == PressureGradient::eq9 ? s_i * inv_rho[j] + s_j * inv_rho_i : s_i + s_j) +
-                     artificial * (a_i + a_j);
+              const double t = keep * (Form == PressureGradient::eq9 ? s_i * inv_rho[j] + s_j * inv_rho_i : s_i + s_j);
+              if constexpr (Artificial) return t + artificial * (a_i + a_j);
+              return t;
             };
             // i's own part for its energy (compatible), or half the pair's (Eq. 10)
             const auto own_term = [&](double s_i, double a_i, double t) {
-              return Energy == EnergyEquation::eq10
-                         ? 0.5 * t
-                         : keep * (Form == PressureGradient::eq9 ? s_i * inv_rho[j] : s_i) + artificial * a_i;
+              if constexpr (Energy == EnergyEquation::eq10) return 0.5 * t;
+              const double o = keep * (Form == PressureGradient::eq9 ? s_i * inv_rho[j] : s_i);
+              if constexpr (Artificial) return o + artificial * a_i;
+              return o;
             };
             const double dvx = v_i0 - v0[j], dvy = D > 1 ? v_i1 - v1[j] : 0.0, dvz = D > 2 ? v_i2 - v2[j] : 0.0;
             const double t_xx = pair_term(si_xx, sw_xx[j], ai_xx, aw_xx[j]);
@@ -423,14 +434,19 @@ void rates_for_continuity(Particles<D>& P, const ClusterList& clusters, const Cl
   const bool extended = s.viscosity_switch != ViscositySwitch::none || s.balsara || s.conductivity_alpha != 0.0;
   // Without a material of strength, it is compiled without the deviatoric stress.
   const bool strength = !s.shear_modulus.empty();
-  const auto with_energy = [&]<bool Extended, bool Strength>() {
-    if (s.energy == EnergyEquation::eq10)
-      rates<D, Form, Cont, EnergyEquation::eq10, Rings, Extended, Strength>(P, clusters, in_support, s, periodic, rings);
-    else
-      rates<D, Form, Cont, EnergyEquation::compatible, Rings, Extended, Strength>(P, clusters, in_support, s, periodic,
-                                                                                  rings);
+  const bool artificial =
+      strength && std::any_of(s.artificial_stress.begin(), s.artificial_stress.end(), [](double e) { return e > 0.0; });
+  const auto with_energy = [&]<bool Extended, bool Strength, bool Artificial>() {
+    if constexpr (Strength || !Artificial) {  // (the artificial stress only with strength)
+      if (s.energy == EnergyEquation::eq10)
+        rates<D, Form, Cont, EnergyEquation::eq10, Rings, Extended, Strength, Artificial>(P, clusters, in_support, s,
+                                                                                           periodic, rings);
+      else
+        rates<D, Form, Cont, EnergyEquation::compatible, Rings, Extended, Strength, Artificial>(P, clusters, in_support,
+                                                                                                 s, periodic, rings);
+    }
   };
-  with_flags(with_energy, extended, strength);
+  with_flags(with_energy, extended, strength, artificial);
 }
 
 template <int D, PressureGradient Form, bool Rings>
