@@ -42,9 +42,8 @@ std::optional<double> arrival_time(const GaugeTrace& trace, double gate) {
   while (departure(k) < gate * largest) ++k;
   while (k + 1 < v.size() && departure(k + 1) >= departure(k)) ++k;  // up to the first pulse's peak
   const double half = 0.5 * departure(k);
-  std::size_t j = 0;
+  std::size_t j = 1;  // (departure(0) is 0, below any half)
   while (departure(j) < half) ++j;
-  if (j == 0) return trace.time.front();
   const double a = departure(j - 1), b = departure(j);
   return trace.time[j - 1] + (half - a) / (b - a) * (trace.time[j] - trace.time[j - 1]);
 }
