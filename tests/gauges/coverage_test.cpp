@@ -8,7 +8,6 @@
 #include <cmath>
 #include <string>
 #include <utility>
-#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -20,17 +19,7 @@ namespace {
 constexpr int kTrials = 96;  // eight turns of the study's 12 kinds of record
 constexpr double kChance = 1e-3;
 
-// The least count k with P(X < k) <= kChance and the greatest with P(X > k) <= kChance, X binomial.
-std::pair<int, int> binomial_bounds(int n, double p) {
-  std::vector<double> pmf(n + 1);
-  for (int k = 0; k <= n; ++k)
-    pmf[k] = std::exp(std::lgamma(n + 1.0) - std::lgamma(k + 1.0) - std::lgamma(n - k + 1.0) + k * std::log(p) +
-                      (n - k) * std::log1p(-p));
-  int low = 0, high = n;
-  for (double below = 0.0; below + pmf[low] <= kChance; ++low) below += pmf[low];
-  for (double above = 0.0; above + pmf[high] <= kChance; --high) above += pmf[high];
-  return {low, high};
-}
+std::pair<int, int> binomial_bounds(int n, double p) { return test::binomial_bounds(n, p, kChance); }
 
 struct Cell {
   PickMethod method;

@@ -6,6 +6,8 @@
 // 8-bit digitiser over 1.25 times the signal.
 #include <cmath>
 #include <cstdint>
+#include <utility>
+#include <vector>
 
 #include "stresswave/gauges/picker.hpp"
 #include "synthetic_signals.hpp"
@@ -42,6 +44,20 @@ inline Trace coverage_record(PickMethod m, double snr, int k, double truth) {
     for (double& v : t.value) v = step * std::round(v / step);
   }
   return t;
+}
+
+// The least count k with P(X < k) <= chance and the greatest with P(X > k) <= chance, X binomial
+// (n, p): the range a right sigma's count of covered picks falls outside with a chance of at most
+// 2 chance.
+inline std::pair<int, int> binomial_bounds(int n, double p, double chance) {
+  std::vector<double> pmf(n + 1);
+  for (int k = 0; k <= n; ++k)
+    pmf[k] = std::exp(std::lgamma(n + 1.0) - std::lgamma(k + 1.0) - std::lgamma(n - k + 1.0) + k * std::log(p) +
+                      (n - k) * std::log1p(-p));
+  int low = 0, high = n;
+  for (double below = 0.0; below + pmf[low] <= chance; ++low) below += pmf[low];
+  for (double above = 0.0; above + pmf[high] <= chance; --high) above += pmf[high];
+  return {low, high};
 }
 
 }  // namespace stresswave::gauges::test
