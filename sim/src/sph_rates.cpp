@@ -82,6 +82,7 @@ void rates(Particles<D>& P, const ClusterList& clusters, const ClustersInSupport
   lane_copy(clusters, P.rho.data(), 1.0, rho_kept);
   lane_copy(clusters, P.c.data(), 0.0, c_kept);
   lane_copy(clusters, P.p.data(), 0.0, weight_kept);  // made the weights below
+  lane_copy(clusters, P.p.data(), 0.0, p_kept);  // for the contact pressure of two materials (and conductivity)
   lane_copy(clusters, P.material.data(), -1.0, material_kept);
   // s_i = alpha_i f_i / alpha (docs/equations.md "Viscosity switch")
 #pragma omp parallel for schedule(static)
@@ -113,7 +114,6 @@ void rates(Particles<D>& P, const ClusterList& clusters, const ClustersInSupport
   if constexpr (Extended) {
     lane_copy(clusters, own_scale, 0.0, scale_kept);
     lane_copy(clusters, P.e.data(), 0.0, e_kept);
-    lane_copy(clusters, P.p.data(), 0.0, p_kept);
   }
   inv_rho_kept.resize(clusters.lane.size());
   if constexpr (Rings) {
@@ -179,6 +179,7 @@ void rates(Particles<D>& P, const ClusterList& clusters, const ClustersInSupport
       const double R_i = Rings ? rings->normaliser[i] : 1.0, inv_R_i = 1.0 / R_i;
       const double w_planar = Form == PressureGradient::eq9 ? P.p[i] * inv_rho_i : P.p[i] * inv_rho_i * inv_rho_i;
       const double w_i = Rings ? w_planar * inv_R_i : w_planar;
+      const double per_p_i = (Form == PressureGradient::eq9 ? inv_rho_i : inv_rho_i * inv_rho_i) * (Rings ? inv_R_i : 1.0);
       const double radius_i = Rings ? rings->radius[i] : 0.0;
       const double material_i = P.material[i];
       const double scale_i = own_scale[i], e_i = P.e[i], p_i = P.p[i];
@@ -236,12 +237,24 @@ void rates(Particles<D>& P, const ClusterList& clusters, const ClustersInSupport
           const double ring_weight = Rings ? 0.5 * (inv_R_i + inv_normaliser[j]) : 1.0;
           const double pi_ij = Rings ? pi_monaghan * ring_weight : pi_monaghan;
           const double m_j = Rings ? ring_mass[j] : m[j];
-          // Between two materials only compression is passed on: a solid in tension does not
-          // pull the air after it (the interface would open), it lets go.
+          // Between two materials the pair carries the contact's pressure, the acoustic solution
+          // of the Riemann problem between the two (docs/equations.md "Contact of two
+          // materials"), and only compression: a solid in tension does not pull the air after it
+          // (the interface would open), it lets go. The air beside a solid's face so takes the
+          // pressure its own impedance allows, not the face's.
           const bool interface = !OneMaterial && material[j] != material_i;
-          const double w_j = weight[j];  // (std::max of an array element would keep the lanes scalar)
-          const double wi = interface ? std::max(w_i, 0.0) : w_i;
-          const double wj = interface ? std::max(w_j, 0.0) : w_j;
+          double wi = w_i, wj = weight[j];
+          if constexpr (!OneMaterial) {
+            // (+ 1e-30: an unburnt explosive has no sound speed; two such sides give the mean)
+            const double z_i = rho_i * c_i + 1e-30, z_j = rho[j] * c[j] + 1e-30;
+            const double closing = -vr / (r + (1.0 - inside));  // the pair's approach speed along x_ij
+            const double contact =
+                std::max((z_j * p_i + z_i * p[j] + z_i * z_j * closing) / (z_i + z_j), 0.0);
+            const double per_p_j = (Form == PressureGradient::eq9 ? inv_rho[j] : inv_rho[j] * inv_rho[j]) *
+                                   (Rings ? inv_normaliser[j] : 1.0);  // w_j / p_j
+            wi = interface ? contact * per_p_i : wi;
+            wj = interface ? contact * per_p_j : wj;
+          }
           const double p_term = Form == PressureGradient::eq9 ? wi * inv_rho[j] + wj * inv_rho_i : wi + wj;
           const double force = (p_term + pi_ij) * f_w;
           dv0[l] -= m_j * force * dx0;  // Eq. 10, momentum

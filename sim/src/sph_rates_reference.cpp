@@ -84,10 +84,15 @@ ReferenceRates<D> reference_rates(const Particles<D>& P, std::size_t first, cons
       Pi *= ring_weight;
       out.max_mu[i] = std::max(out.max_mu[i], -mu);
 
-      // Pressures; across an interface of two materials only compression (p > 0) is passed on.
+      // Pressures; across an interface of two materials both take the contact's pressure, the
+      // acoustic Riemann solution p* = (Z_j p_i + Z_i p_j + Z_i Z_j w) / (Z_i + Z_j), Z = rho c,
+      // w = -v_ij . x_ij / r the approach speed, and only where it is compression (p* > 0).
       const bool interface = P.material[i] != P.material[j];
-      const double p_i = interface ? std::max(P.p[i], 0.0) : P.p[i];
-      const double p_j = interface ? std::max(P.p[j], 0.0) : P.p[j];
+      const double z_i = P.rho[i] * P.c[i] + 1e-30, z_j = P.rho[j] * P.c[j] + 1e-30;  // (c = 0 unburnt)
+      const double contact =
+          std::max((z_j * P.p[i] + z_i * P.p[j] - z_i * z_j * v_ij.dot(x_ij) / r) / (z_i + z_j), 0.0);
+      const double p_i = interface ? contact : P.p[i];
+      const double p_j = interface ? contact : P.p[j];
       // Eq. 9: (p_i + p_j) / (rho_i rho_j); Eq. 8: p_i / rho_i^2 + p_j / rho_j^2; with rings
       // each p divided by its R. own_i: the part of i's own pressure (compatible energy).
       const double own_i = eq9 ? p_i / R(i) / (P.rho[i] * P.rho[j]) : p_i / R(i) / (P.rho[i] * P.rho[i]);
