@@ -102,3 +102,37 @@ TEST(DetonationGasAgainstPmma, FreeGasSurfaceRunsToTheEndWithTheExactTransmitted
   EXPECT_EQ(run.result.mass_error, 0.0);
   EXPECT_LT(run.result.energy_error, 1e-3);
 }
+
+// A PMMA face under 50 MPa against air at 1 atm (data/scenes/pmma_face_air_1d.toml): the contact
+// carries the pressure of the two materials' contact (docs/equations.md "Between two
+// materials"), so that the air moves with the face at the exact contact speed and is compressed
+// to the exact shocked state. Carrying the face's own pressure into the air (the kernel reads the
+// interior's within 2 h of the face) blew the air at 230 m/s, 12 times the contact speed, and
+// left it at half its density beside the face.
+TEST(ContactOfTwoMaterials, AirBesideAMovingPmmaFaceTakesTheExactContactState) {
+  const auto run = test::run_scene("pmma_face_air_1d.toml");
+  ASSERT_TRUE(run.result.stable) << run.result.failure;
+  const sim::MieGruneisen pmma;
+  const sim::IdealGas air{1.4};
+  const auto solution = sim::exact::solve_riemann_general_eos({{pmma, {1189.8, 0.0, 5.0e7}}, {air, {1.2, 0.0, 101325.0}}});
+  const double u_star = solution.star.velocity, rho_air_star = solution.star.density_right;
+  const auto& last = run.snapshots.back();
+  double fastest_air = 0.0, thinnest_air = 1e9, face = -1.0;
+  std::vector<double> shocked;  // the air between the face and its shock, 0.5 mm clear of both
+  for (std::size_t i = 0; i < last.material.size(); ++i)
+    if (last.material[i] == 0) face = std::max(face, last.position[i]);
+  const double shock = solution.star.right_wave.head_speed * last.time;
+  for (std::size_t i = 0; i < last.material.size(); ++i) {
+    if (last.material[i] != 1) continue;
+    fastest_air = std::max(fastest_air, std::abs(last.velocity[i]));
+    thinnest_air = std::min(thinnest_air, last.density[i]);
+    if (last.position[i] > face + 0.5e-3 && last.position[i] < shock - 0.5e-3) shocked.push_back(last.density[i]);
+  }
+  RecordProperty("air_speed_max", fmt::format("{:.4g} (u* {:.4g})", fastest_air, u_star));
+  EXPECT_NEAR(fastest_air, u_star, 0.05 * u_star);
+  EXPECT_GT(thinnest_air, 1.2 * (1.0 - 1e-3));  // compressed, never blown thin
+  ASSERT_GT(shocked.size(), 10u);
+  for (double rho : shocked) EXPECT_NEAR(rho, rho_air_star, 0.01 * rho_air_star);
+  // The face (its last PMMA particle started half a spacing inside it) runs at u*.
+  EXPECT_NEAR(face + 0.5e-4, u_star * last.time, 0.05 * u_star * last.time);
+}
