@@ -60,7 +60,7 @@ def mode_shape(x):
     return (math.cos(k * x) - math.cosh(k * x)) - a * (math.sin(k * x) - math.sinh(k * x))
 
 
-def plate(spacing, tip_speed):
+def plate(spacing, tip_speed, clamp="walls"):
     c0, solid = material(E, "artificial_stress = 0.3")
     k = KL / L
     omega = math.sqrt(E * H**2 * k**4 / (12.0 * RHO0 * (1.0 - NU**2)))
@@ -72,21 +72,7 @@ def plate(spacing, tip_speed):
     # the lattice at domain.lower + (k + 1/2) spacing: centred in the columns and layers
     x_low = -(clamped + 6) * spacing
     y_half = H / 2 + math.ceil(0.6 * L / spacing) * spacing
-    lines = [f"""# The oscillating plate of Gray, Monaghan and Swift (2001): a plate of length L = {L} m and
-# thickness H = {H} m (E = {E:g} Pa, nu = {NU}, rho0 = {RHO0} kg/m3), clamped over L/4 at x < 0
-# between walls of fixed particles, set moving in its first bending mode, v_y = V_f c0 F(x) / F(L), kL = 1.875,
-# V_f = {tip_speed}. Thin-plate theory (plane strain): omega^2 = E H^2 k^4 / (12 rho0 (1 - nu^2)),
-# period {period:.6f} s. Written by tools/elastic_scenes.py (one region per column of particles,
-# each with its column's velocity).
-[scene]
-dimension = 2
-t_end = {t_end:.6e}
-outputs = [{outputs}]
-
-[domain]
-lower = [{x_low:.6g}, {-y_half:.6g}]
-upper = [{L + 0.1 * L:.6g}, {y_half:.6g}]
-""", sph_table(spacing, 0.3), solid, f"""[regions.clamp_upper]               # the clamp: fixed walls of three layers above, below and behind
+    walls = f"""[regions.clamp_upper]               # the clamp: fixed walls of three layers above, below and behind
 material = "solid"
 shape = {{ box = {{ lower = [{-(clamped + 3) * spacing:.6g}, {H / 2}], upper = [0.0, {H / 2 + 3 * spacing:.6g}] }} }}
 density = {RHO0}
@@ -107,12 +93,29 @@ density = {RHO0}
 specific_energy = 0.0
 fixed = true
 
-[regions.clamped]                      # the plate's clamped end, held between the walls
+""" if clamp == "walls" else ""
+    held = ("the plate's clamped end, held between the walls" if clamp == "walls"
+            else "the plate's clamped end, its particles fixed")
+    lines = [f"""# The oscillating plate of Gray, Monaghan and Swift (2001): a plate of length L = {L} m and
+# thickness H = {H} m (E = {E:g} Pa, nu = {NU}, rho0 = {RHO0} kg/m3), clamped over L/4 at x < 0
+# {"between walls of fixed particles" if clamp == "walls" else "by fixing its particles"}, set moving in its first bending mode, v_y = V_f c0 F(x) / F(L), kL = 1.875,
+# V_f = {tip_speed}. Thin-plate theory (plane strain): omega^2 = E H^2 k^4 / (12 rho0 (1 - nu^2)),
+# period {period:.6f} s. Written by tools/elastic_scenes.py (one region per column of particles,
+# each with its column's velocity).
+[scene]
+dimension = 2
+t_end = {t_end:.6e}
+outputs = [{outputs}]
+
+[domain]
+lower = [{x_low:.6g}, {-y_half:.6g}]
+upper = [{L + 0.1 * L:.6g}, {y_half:.6g}]
+""", sph_table(spacing, 0.3), solid, walls + f"""[regions.clamped]                      # {held}
 material = "solid"
 shape = {{ box = {{ lower = [{-clamped * spacing:.6g}, {-H / 2}], upper = [0.0, {H / 2}] }} }}
 density = {RHO0}
 specific_energy = 0.0
-"""]
+{"fixed = true" + chr(10) if clamp == "fixed" else ""}"""]
     for i in range(columns):
         x = (i + 0.5) * spacing
         v = tip_speed * c0 * mode_shape(x) / mode_shape(L)
@@ -176,9 +179,12 @@ def main():
     parser.add_argument("--spacing", type=float)
     parser.add_argument("--tip-speed", type=float, default=0.01, help="the plate's V_f (tip speed / c0)")
     parser.add_argument("--t-end", type=float, default=4.0e-3, help="the rings' end time, s")
+    parser.add_argument("--clamp", choices=["walls", "fixed"], default="walls",
+                        help="the plate's clamp: fixed walls above, below and behind its clamped end (Gray et al.), "
+                        "or the clamped end's own particles fixed")
     args = parser.parse_args()
     if args.scene == "plate":
-        print(plate(args.spacing or 0.004, args.tip_speed), end="")
+        print(plate(args.spacing or 0.004, args.tip_speed, args.clamp), end="")
     else:
         print(rings(args.spacing or 0.002, args.t_end), end="")
 

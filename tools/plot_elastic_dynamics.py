@@ -2,12 +2,13 @@
 """Figures of the elastic-dynamics scenes of Gray, Monaghan and Swift (2001) (run.h5 of
 `stresswave sim`; docs/verification.md, "Artificial stress").
 
-usage: plot_elastic_dynamics.py plate OUT.png RUN [RUN ...]
+usage: plot_elastic_dynamics.py plate OUT.png RUN[=NOTE] [RUN[=NOTE] ...]
        plot_elastic_dynamics.py rings OUT.png WITH_RUN WITHOUT_RUN
        plot_elastic_dynamics.py map OUT.png STUDY_DIR
 
 plate: the deflection of the plate's last tenth (x > 0.9 L) against time, for runs of
-tools/elastic_scenes.py plate at one or more spacings, with thin-plate theory's
+tools/elastic_scenes.py plate at one or more spacings (NOTE, if given, added to a run's
+label), with thin-plate theory's
 y = A sin(omega t). rings: the particles of both runs at their last snapshot, and the measure
 of clumping (particles whose nearest neighbour is nearer than half the spacing) against time.
 map: the stability map of data/studies/rings_artificial_stress.toml, the closest pair over the
@@ -49,7 +50,8 @@ def plate(out_png, runs):
     period = 2.0 * math.pi / omega
     c0 = math.sqrt(moduli(E)[0] / RHO0)
     fig, ax = plt.subplots(figsize=(8, 4.5))
-    for n, run in enumerate(runs):
+    for n, named in enumerate(runs):
+        run, _, note = named.partition("=")  # RUN=NOTE: NOTE added to the run's label
         dp = spacing_of(run)
         t, y = [0.0], [0.0]
         for time, x in snapshots(run):
@@ -58,7 +60,7 @@ def plate(out_png, runs):
             y.append(x[tip, 1].mean())
         t, y = np.array(t), np.array(y)
         down = [i for i in range(1, len(y)) if y[i - 1] > 0 >= y[i]]
-        label = f"SPH, spacing {dp * 1e3:.1f} mm"
+        label = f"SPH, spacing {dp * 1e3:.1f} mm" + (f", {note}" if note else "")
         if len(down) >= 1:
             i = down[0]
             half = t[i - 1] + (t[i] - t[i - 1]) * y[i - 1] / (y[i - 1] - y[i])

@@ -277,6 +277,7 @@ void read_sph(TomlReader t, Scene& scene) {
   s.viscosity_alpha_min = t.number_or("viscosity_alpha_min", std::min(s.viscosity_alpha_min, s.viscosity_alpha), {0.0, s.viscosity_alpha});
   s.balsara = t.boolean_or("balsara", s.balsara);
   s.conductivity_alpha = t.number_or("conductivity_alpha", s.conductivity_alpha, Bounds::non_negative());
+  s.kernel_correction = t.boolean_or("kernel_correction", s.kernel_correction);
   s.fixed_dt = t.number_or_keyword("dt", "cfl", Bounds::positive());
   s.cfl = t.number_or("cfl", s.cfl, {0.0, 1.0, true, false});
   s.max_h_growth = t.number_or("max_h_growth", s.max_h_growth, {1.0, 1e6, true, false});

@@ -9,6 +9,7 @@
 #include "cluster_lanes.hpp"
 
 #include "stresswave/sim/kernel.hpp"
+#include "stresswave/sim/sph_rates_correction.hpp"
 #include "stresswave/sim/strength.hpp"
 
 namespace stresswave::sim {
@@ -49,7 +50,7 @@ constexpr double switch_decay = 0.2;
 // to the hoop push, with its energy term, as the pressure does. Artificial adds the artificial
 // stress (compiled out where no material has it: its kernel ratio costs a strength step a third).
 template <int D, PressureGradient Form, Continuity Cont, EnergyEquation Energy, bool Rings, bool Extended,
-          bool Strength, bool Artificial>
+          bool Strength, bool Artificial, bool Corrected>
 void rates(Particles<D>& P, const ClusterList& clusters, const ClustersInSupport* in_support,
            const RateSettings& settings, const Periodicity<D>& periodic, RingTerms* rings) {
   const double alpha = settings.alpha, beta = settings.beta, alpha_u = settings.conductivity_alpha;
@@ -205,6 +206,8 @@ void rates(Particles<D>& P, const ClusterList& clusters, const ClustersInSupport
       // the velocity gradient dv_a/dx_b (Strength only)
       double g00[L] = {}, g01[L] = {}, g02[L] = {}, g10[L] = {}, g11[L] = {}, g12[L] = {}, g20[L] = {}, g21[L] = {},
              g22[L] = {};
+      // the kernel gradient's moment sum_j V_j (x_j - x_i) (x) grad W_ij (symmetric; Strength only)
+      double k00[L] = {}, k01[L] = {}, k02[L] = {}, k11[L] = {}, k12[L] = {}, k22[L] = {};
       // A particle farther than a support from every periodic face has all its pairs within
       // the support without the wrap: its loop leaves the wrap out.
       const auto pairs = [&]<bool Wrap, bool Uniform, bool OneMaterial>() {
@@ -331,12 +334,14 @@ void rates(Particles<D>& P, const ClusterList& clusters, const ClustersInSupport
               dv0[l] += m_j * ((t_xx * dx0) * f_w);
               de[l] -= m_j * f_w * (dvx * (o_xx * dx0));
               g00[l] -= reads * dvx * dx0;
+              if constexpr (Corrected) k00[l] -= reads * dx0 * dx0;
             } else if constexpr (D == 2) {
               dv0[l] += m_j * ((t_xx * dx0 + t_xy * dx1) * f_w);
               dv1[l] += m_j * ((t_xy * dx0 + t_yy * dx1) * f_w);
               de[l] -= m_j * f_w * (dvx * (o_xx * dx0 + o_xy * dx1) + dvy * (o_xy * dx0 + o_yy * dx1));
               g00[l] -= reads * dvx * dx0, g01[l] -= reads * dvx * dx1;
               g10[l] -= reads * dvy * dx0, g11[l] -= reads * dvy * dx1;
+              if constexpr (Corrected) k00[l] -= reads * dx0 * dx0, k01[l] -= reads * dx0 * dx1, k11[l] -= reads * dx1 * dx1;
             } else {
               dv0[l] += m_j * ((t_xx * dx0 + t_xy * dx1 + t_xz * dx2) * f_w);
               dv1[l] += m_j * ((t_xy * dx0 + t_yy * dx1 + t_yz * dx2) * f_w);
@@ -347,6 +352,10 @@ void rates(Particles<D>& P, const ClusterList& clusters, const ClustersInSupport
               g00[l] -= reads * dvx * dx0, g01[l] -= reads * dvx * dx1, g02[l] -= reads * dvx * dx2;
               g10[l] -= reads * dvy * dx0, g11[l] -= reads * dvy * dx1, g12[l] -= reads * dvy * dx2;
               g20[l] -= reads * dvz * dx0, g21[l] -= reads * dvz * dx1, g22[l] -= reads * dvz * dx2;
+              if constexpr (Corrected) {
+                k00[l] -= reads * dx0 * dx0, k01[l] -= reads * dx0 * dx1, k02[l] -= reads * dx0 * dx2;
+                k11[l] -= reads * dx1 * dx1, k12[l] -= reads * dx1 * dx2, k22[l] -= reads * dx2 * dx2;
+              }
             }
           }
           if constexpr (Cont == Continuity::eq10) {  // Eq. 10, continuity
@@ -380,13 +389,24 @@ void rates(Particles<D>& P, const ClusterList& clusters, const ClustersInSupport
       else with_flags(pairs, periodic.near_face(P.x[i], reach), uniform_h, one_material);
       double dv[3] = {}, sum_de = 0.0, sum_drho = 0.0, largest_mu = 0.0, count = 0.0, hoop = 0.0, normaliser = 0.0;
       double div_v = 0.0, curl[3] = {};
-      double grad_v[3][3] = {};
+      double grad_v[3][3] = {}, moment[3][3] = {};
       if constexpr (Strength)
         for (int l = 0; l < L; ++l) {
           grad_v[0][0] += g00[l], grad_v[0][1] += g01[l], grad_v[0][2] += g02[l];
           grad_v[1][0] += g10[l], grad_v[1][1] += g11[l], grad_v[1][2] += g12[l];
           grad_v[2][0] += g20[l], grad_v[2][1] += g21[l], grad_v[2][2] += g22[l];
         }
+      // With the correction the planar gradient is G . M^-1: exact for a linear velocity field,
+      // and free of the axis normaliser, by which both sums are divided alike with rings.
+      bool corrected = false;
+      if constexpr (Corrected) {
+        for (int l = 0; l < L; ++l) {
+          moment[0][0] += k00[l], moment[0][1] += k01[l], moment[0][2] += k02[l];
+          moment[1][1] += k11[l], moment[1][2] += k12[l], moment[2][2] += k22[l];
+        }
+        moment[1][0] = moment[0][1], moment[2][0] = moment[0][2], moment[2][1] = moment[1][2];
+        corrected = correct_gradient<D>(grad_v, moment);
+      }
       for (int l = 0; l < L; ++l) {
         div_v -= div_sum[l], curl[0] -= curl0[l], curl[1] -= curl1[l], curl[2] -= curl2[l];
         dv[0] += dv0[l], dv[1] += dv1[l], dv[2] += dv2[l];
@@ -415,8 +435,9 @@ void rates(Particles<D>& P, const ClusterList& clusters, const ClustersInSupport
         div_v = div_v * inv_R_i + xi;
         curl[2] *= inv_R_i;
         // the planar velocity gradient per R_i, and the hoop strain rate v_r / r = xi
-        for (auto& row : grad_v)
-          for (double& g : row) g *= inv_R_i;
+        if (!corrected)
+          for (auto& row : grad_v)
+            for (double& g : row) g *= inv_R_i;
         grad_v[2][2] = xi;
       }
       if constexpr (Strength) P.stress_rate[i] = deviatoric_stress_rate(grad_v, P.stress[i], settings.shear_modulus[P.material[i]]);
@@ -449,17 +470,20 @@ void rates_for_continuity(Particles<D>& P, const ClusterList& clusters, const Cl
   const bool strength = !s.shear_modulus.empty();
   const bool artificial =
       strength && std::any_of(s.artificial_stress.begin(), s.artificial_stress.end(), [](double e) { return e > 0.0; });
-  const auto with_energy = [&]<bool Extended, bool Strength, bool Artificial>() {
-    if constexpr (Strength || !Artificial) {  // (the artificial stress only with strength)
+  // The kernel-gradient correction is compiled in only where it is asked for (its moment
+  // costs a strength step a tenth).
+  const bool corrected = strength && s.kernel_correction;
+  const auto with_energy = [&]<bool Extended, bool Strength, bool Artificial, bool Corrected>() {
+    if constexpr (Strength || (!Artificial && !Corrected)) {  // (both only with strength)
       if (s.energy == EnergyEquation::eq10)
-        rates<D, Form, Cont, EnergyEquation::eq10, Rings, Extended, Strength, Artificial>(P, clusters, in_support, s,
-                                                                                           periodic, rings);
+        rates<D, Form, Cont, EnergyEquation::eq10, Rings, Extended, Strength, Artificial, Corrected>(
+            P, clusters, in_support, s, periodic, rings);
       else
-        rates<D, Form, Cont, EnergyEquation::compatible, Rings, Extended, Strength, Artificial>(P, clusters, in_support,
-                                                                                                 s, periodic, rings);
+        rates<D, Form, Cont, EnergyEquation::compatible, Rings, Extended, Strength, Artificial, Corrected>(
+            P, clusters, in_support, s, periodic, rings);
     }
   };
-  with_flags(with_energy, extended, strength, artificial);
+  with_flags(with_energy, extended, strength, artificial, corrected);
 }
 
 template <int D, PressureGradient Form, bool Rings>
@@ -503,6 +527,7 @@ RateSettings rate_settings(const SphSettings& sph, const std::vector<Material>& 
   s.alpha_min = std::min(sph.viscosity_alpha_min, sph.viscosity_alpha);
   s.balsara = sph.balsara;
   s.conductivity_alpha = sph.conductivity_alpha;
+  s.kernel_correction = sph.kernel_correction;
   return s;
 }
 

@@ -6,6 +6,7 @@
 #include <Eigen/Eigenvalues>
 
 #include "stresswave/sim/kernel.hpp"
+#include "stresswave/sim/sph_rates_correction.hpp"
 #include "stresswave/sim/strength.hpp"
 
 namespace stresswave::sim {
@@ -66,6 +67,7 @@ ReferenceRates<D> reference_rates(const Particles<D>& P, std::size_t first, cons
     double hoop_weight = 0.0, normaliser = 0.0;  // g_i and R_i (rings)
     double div_v = 0.0, curl[3] = {};
     double grad_v[3][3] = {};  // dv_a / dx_b
+    Eigen::Matrix<double, D, D> moment = Eigen::Matrix<double, D, D>::Zero();  // sum_j V_j x_ji (x) grad W (per R_i)
     for (std::size_t j = 0; j < n; ++j) {
       const Vec<D> x_ij = periodic.wrap(P.x[i] - P.x[j]);
       const Vec<D> v_ij = P.v[i] - P.v[j];
@@ -130,9 +132,12 @@ ReferenceRates<D> reference_rates(const Particles<D>& P, std::size_t first, cons
         out.de_scale[i] += std::abs(de_S);
       }
       // dv_a/dx_b = -sum_j V_j v_ij,a dW/dx_b (per R_i with rings), from the same material or a denser one
-      if (strength && (!interface || P.rho[j] > P.rho[i]))
+      // and the moment of the same pairs, M = sum_j V_j (x_j - x_i) (x) grad W (per R_i)
+      if (strength && (!interface || P.rho[j] > P.rho[i])) {
         for (int a = 0; a < D; ++a)
           for (int b = 0; b < D; ++b) grad_v[a][b] -= m_j / P.rho[j] * v_ij[a] * grad_W[b] / R(i);
+        moment -= m_j / P.rho[j] * x_ij * grad_W.transpose() / R(i);
+      }
 
       // Price (2008) conductivity: m_j alpha_u v_sig (e_i - e_j) / rho_ij dW/dr
       const double v_sig = std::sqrt(std::abs(P.p[i] - P.p[j]) / rho_ij);
@@ -199,9 +204,23 @@ ReferenceRates<D> reference_rates(const Particles<D>& P, std::size_t first, cons
     out.balsara[i] = s.balsara && f_sum > 0.0 ? std::abs(div_v) / f_sum : 1.0;
     out.balsara_denominator[i] = f_sum;
     if (strength) {
+      // The kernel-gradient correction (Randles and Libersky 1996): the planar gradient times
+      // M^-1, where det M > least_moment_ratio (tr M / D)^D; its rounding grows with |M^-1|.
+      double amplification = 1.0;
+      if (s.kernel_correction && moment.trace() > 0.0 &&
+          moment.determinant() > least_moment_ratio * std::pow(moment.trace() / D, D)) {
+        Matrix G_planar;
+        for (int a = 0; a < D; ++a)
+          for (int b = 0; b < D; ++b) G_planar(a, b) = grad_v[a][b];
+        const Matrix inverse = moment.inverse();
+        const Matrix corrected = G_planar * inverse;
+        for (int a = 0; a < D; ++a)
+          for (int b = 0; b < D; ++b) grad_v[a][b] = corrected(a, b);
+        amplification = std::max(1.0, inverse.cwiseAbs().rowwise().sum().maxCoeff());
+      }
       const double G = s.shear_modulus[P.material[i]];
       out.stress_rate[i] = deviatoric_stress_rate(grad_v, P.stress[i], G);
-      out.stress_rate_scale[i] = (2.0 * G + 4.0 * P.stress[i].cwiseAbs().maxCoeff()) * out.div_scale[i];
+      out.stress_rate_scale[i] = (2.0 * G + 4.0 * P.stress[i].cwiseAbs().maxCoeff()) * out.div_scale[i] * amplification;
     }
     out.div_v[i] = div_v;
     // Morris and Monaghan (1997) with the source of Rosswog et al. (2000): d alpha_i / dt =

@@ -23,6 +23,7 @@ add_executable(sim_tests
   test_spacing_jump.cpp
   test_shapes.cpp
   test_strength.cpp
+  test_kernel_correction.cpp
   test_stress_map.cpp
   test_spall.cpp
   test_mirror_planes.cpp

@@ -6,7 +6,8 @@
 // the viscosity switch, the Balsara limiter and the artificial conductivity on, and once more with
 // strength (a shear modulus on one of the two materials, random deviatoric stresses: the stress
 // terms of the momentum, energy and hoop push, and the stress rate from the velocity gradient;
-// the artificial stress, from the tensile principal stresses of -p I + S). Random particles with two
+// the artificial stress, from the tensile principal stresses of -p I + S), and with strength once
+// more with the kernel-gradient correction of the stress rate. Random particles with two
 // materials (the interface terms), tension in some (negative pressures), smoothing lengths
 // spread over a factor of 3, a periodic axis in planar geometry; the axisymmetric scenes on the
 // mirror's ghosts with the axis normaliser of an evaluation before.
@@ -144,14 +145,20 @@ TEST(RatesReference, VectorisedPassesMatchThePlainEquationsForEveryShippedScheme
     RateSettings with_strength = settings;
     with_strength.shear_modulus = {0.0, 3.0};  // the second material a solid
     with_strength.artificial_stress = {0.0, 0.3};  // with the artificial stress (its default)
-    for (const RateSettings& s : {settings, with_switch, with_strength}) {
+    with_strength.kernel_correction = false;
+    RateSettings corrected = with_strength;  // the kernel-gradient correction of dS/dt
+    corrected.kernel_correction = true;
+    for (const RateSettings& s : {settings, with_switch, with_strength, corrected}) {
       Mismatch m;
       if (scene.geometry == Geometry::axisymmetric) m = axisymmetric(s, 1500);
       else if (scene.dimension == 1) m = planar<1>(s, 300);
       else if (scene.dimension == 2) m = planar<2>(s, 1500);
       else m = planar<3>(s, 2000);
       EXPECT_LE(m.worst, 1e-12) << entry.path().filename()
-                                << (&s == &settings ? "" : &s == &with_switch ? " with the switch" : " with strength")
+                                << (&s == &settings      ? ""
+                                    : &s == &with_switch ? " with the switch"
+                                    : &s == &corrected   ? " with strength, corrected"
+                                                         : " with strength")
                                 << ": " << m.where;
     }
     ++schemes;
@@ -164,6 +171,9 @@ TEST(RatesReference, VectorisedPassesMatchThePlainEquationsIn3DWithStrength) {
   RateSettings with_strength;
   with_strength.shear_modulus = {0.0, 3.0};
   with_strength.artificial_stress = {0.0, 0.3};
-  const Mismatch m = planar<3>(with_strength, 2000);
-  EXPECT_LE(m.worst, 1e-12) << m.where;
+  for (const bool correction : {false, true}) {
+    with_strength.kernel_correction = correction;
+    const Mismatch m = planar<3>(with_strength, 2000);
+    EXPECT_LE(m.worst, 1e-12) << (correction ? "corrected: " : "") << m.where;
+  }
 }

@@ -82,6 +82,7 @@ struct SphSettings {
   double viscosity_alpha_min = 0.1;  // the switch's floor (Morris and Monaghan 1997)
   bool balsara = false;              // the Balsara (1995) shear limiter on the viscosity
   double conductivity_alpha = 0.0;   // Price (2008) artificial conductivity (0: none)
+  bool kernel_correction = false;    // the velocity gradient of dS/dt corrected (Randles and Libersky 1996)
   std::optional<double> fixed_dt;  // seconds; empty: CFL
   double cfl = 0.3;
   double max_h_growth = 10.0;      // h beyond this multiple of h0 counts as runaway

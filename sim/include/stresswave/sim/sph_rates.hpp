@@ -31,6 +31,10 @@ struct RateSettings {
   // the kernel is set for (h / h_factor).
   std::vector<double> artificial_stress;
   double spacing_over_h = 1.0 / 1.2;
+  // The kernel-gradient correction of the velocity gradient that drives dS/dt
+  // (sph_rates_correction.hpp); the momentum and energy pair terms are not corrected, so that
+  // both stay conserved exactly.
+  bool kernel_correction = false;
 };
 
 // A scene's [sph] choices as the rates take them (alpha_min at most alpha), with its materials'
