@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include <fmt/format.h>
@@ -49,6 +50,17 @@ inline std::string failure_reason() {
 
 inline void check(herr_t status, const char* what) {
   if (status < 0) throw std::runtime_error(fmt::format("HDF5: cannot write {}: {}", what, failure_reason()));
+}
+
+// The HDF5 type in memory of a particle field's values.
+template <class T>
+hid_t native_type() {
+  if constexpr (std::is_same_v<T, double>) return H5T_NATIVE_DOUBLE;
+  else if constexpr (std::is_same_v<T, int>) return H5T_NATIVE_INT;
+  else {
+    static_assert(std::is_same_v<T, char>);
+    return H5T_NATIVE_CHAR;
+  }
 }
 
 // `properties`: the dataset's creation properties (chunks, checksums), default if absent.

@@ -3,6 +3,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <stdexcept>
+#include <type_traits>
+#include <utility>
 
 #include <fmt/format.h>
 #include <hdf5.h>
@@ -25,9 +27,20 @@ struct SnapshotEntry {
   std::string name;
   double time;
   std::size_t n;
-  bool strength;  // has the deviatoric stress and the plastic strain
-  bool damage;
+  std::vector<bool> present;  // for each snapshot field (for_each_snapshot_field), in its order
 };
+
+bool optional(const SnapshotField& f) {
+  return f.presence == SnapshotPresence::strength || f.presence == SnapshotPresence::spall;
+}
+
+// The field's element type as XDMF names it, and its bytes.
+template <class T>
+std::pair<const char*, int> xdmf_number() {
+  if constexpr (std::is_same_v<T, int>) return {"Int", 4};
+  else if constexpr (std::is_same_v<T, char>) return {"Char", 1};
+  else return {"Float", 8};
+}
 
 std::string xdmf_text(const std::vector<SnapshotEntry>& snapshots, int dimension) {
   std::string out =
@@ -35,40 +48,38 @@ std::string xdmf_text(const std::vector<SnapshotEntry>& snapshots, int dimension
       "  <Grid Name=\"particles\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
   for (const auto& s : snapshots) {
     const std::string at = "run.h5:/snapshots/" + s.name + "/";
-    auto item = [&](const std::string& set, int columns) {
+    auto item = [&](const std::string& set, int columns, std::pair<const char*, int> number) {
       const std::string dims = columns > 1 ? fmt::format("{} {}", s.n, columns) : fmt::format("{}", s.n);
       return fmt::format(
           "     <DataItem Dimensions=\"{}\" NumberType=\"{}\" Precision=\"{}\" Format=\"HDF\">{}{}</DataItem>\n",
-          dims, set == "material" ? "Int" : set == "spalled" ? "Char" : "Float",
-          set == "material" ? 4 : set == "spalled" ? 1 : 8, at, set);
+          dims, number.first, number.second, at, set);
     };
     out += fmt::format("   <Grid Name=\"{}\" GridType=\"Uniform\">\n    <Time Value=\"{:.9g}\"/>\n", s.name, s.time);
     out += fmt::format("    <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"{}\"/>\n", s.n);
-    if (dimension == 1) {
-      // XDMF has no 1-D geometry: x from the file, y = z = 0 from a function of it.
-      out += "    <Geometry GeometryType=\"X_Y_Z\">\n" + item("position", 1);
-      for (int k = 0; k < 2; ++k)
-        out += fmt::format(
-            "     <DataItem ItemType=\"Function\" Function=\"0 * $0\" Dimensions=\"{}\">\n {}     </DataItem>\n",
-            s.n, item("position", 1));
-      out += "    </Geometry>\n";
-    } else {
-      out += fmt::format("    <Geometry GeometryType=\"{}\">\n", dimension == 2 ? "XY" : "XYZ") +
-             item("position", dimension) + "    </Geometry>\n";
-    }
-    for (const char* field : {"density", "pressure", "specific_energy", "smoothing_length", "mass", "material", "spalled"})
-      out += fmt::format("    <Attribute Name=\"{}\" AttributeType=\"Scalar\" Center=\"Node\">\n", field) +
-             item(field, 1) + "    </Attribute>\n";
-    if (s.strength)
-      out += "    <Attribute Name=\"plastic_strain\" AttributeType=\"Scalar\" Center=\"Node\">\n" +
-             item("plastic_strain", 1) + "    </Attribute>\n" +
-             "    <Attribute Name=\"deviatoric_stress\" AttributeType=\"Tensor6\" Center=\"Node\">\n" +
-             item("deviatoric_stress", 6) + "    </Attribute>\n";
-    if (s.damage)
-      out += "    <Attribute Name=\"damage\" AttributeType=\"Scalar\" Center=\"Node\">\n" + item("damage", 1) +
-             "    </Attribute>\n";
-    out += "    <Attribute Name=\"velocity\" AttributeType=\"Vector\" Center=\"Node\">\n" +
-           item("velocity", dimension) + "    </Attribute>\n   </Grid>\n";
+    std::size_t k = 0;
+    SnapshotView types{};
+    for_each_snapshot_field([&](const SnapshotField& f, auto pointer) {
+      const auto number = xdmf_number<std::remove_const_t<std::remove_pointer_t<decltype(pointer)>>>();
+      const int columns = snapshot_components(f.shape, dimension);
+      if (!s.present[k++]) return;
+      if (f.shape == SnapshotShape::points && dimension == 1) {
+        // XDMF has no 1-D geometry: x from the file, y = z = 0 from a function of it.
+        out += "    <Geometry GeometryType=\"X_Y_Z\">\n" + item(f.name, 1, number);
+        for (int c = 0; c < 2; ++c)
+          out += fmt::format(
+              "     <DataItem ItemType=\"Function\" Function=\"0 * $0\" Dimensions=\"{}\">\n {}     </DataItem>\n",
+              s.n, item(f.name, 1, number));
+        out += "    </Geometry>\n";
+      } else if (f.shape == SnapshotShape::points) {
+        out += fmt::format("    <Geometry GeometryType=\"{}\">\n", dimension == 2 ? "XY" : "XYZ") +
+               item(f.name, columns, number) + "    </Geometry>\n";
+      } else {
+        const char* type = f.shape == SnapshotShape::vector ? "Vector" : f.shape == SnapshotShape::tensor6 ? "Tensor6" : "Scalar";
+        out += fmt::format("    <Attribute Name=\"{}\" AttributeType=\"{}\" Center=\"Node\">\n", f.name, type) +
+               item(f.name, columns, number) + "    </Attribute>\n";
+      }
+    }, types);
+    out += "   </Grid>\n";
   }
   return out + "  </Grid>\n </Domain>\n</Xdmf>\n";
 }
@@ -137,8 +148,12 @@ RunFile::RunFile(const std::string& directory, const std::string& scene_text,
       hsize_t dims[2] = {0, 1};
       H5Sget_simple_extent_dims(space, dims, nullptr);
       impl_->dimension = static_cast<int>(dims[1]);
-      impl_->snapshots.push_back({child, t, dims[0], H5Lexists(snapshot, "deviatoric_stress", H5P_DEFAULT) > 0,
-                                  H5Lexists(snapshot, "damage", H5P_DEFAULT) > 0});
+      std::vector<bool> present;
+      SnapshotView types{};
+      for_each_snapshot_field([&](const SnapshotField& f, auto) {
+        present.push_back(!optional(f) || H5Lexists(snapshot, f.name, H5P_DEFAULT) > 0);
+      }, types);
+      impl_->snapshots.push_back({child, t, dims[0], present});
     }
   }
 }
@@ -153,29 +168,23 @@ RunFile::~RunFile() {
 void RunFile::write_snapshot(const SnapshotView& s) {
   impl_->dimension = s.dimension;
   const std::string name = fmt::format("{:05d}", impl_->snapshots.size());
+  std::vector<bool> present;
   impl_->guarded([&] {
     Group snapshots(group(impl_->file, "snapshots"));
     Group g(group(snapshots, name));
     write_attribute(g, "time", s.time);
-    const hsize_t n = s.n, d = s.dimension;
-    write_dataset(g, "position", H5T_NATIVE_DOUBLE, s.position, {n, d});
-    write_dataset(g, "velocity", H5T_NATIVE_DOUBLE, s.velocity, {n, d});
-    write_dataset(g, "density", H5T_NATIVE_DOUBLE, s.density, {n});
-    write_dataset(g, "pressure", H5T_NATIVE_DOUBLE, s.pressure, {n});
-    write_dataset(g, "specific_energy", H5T_NATIVE_DOUBLE, s.specific_energy, {n});
-    write_dataset(g, "smoothing_length", H5T_NATIVE_DOUBLE, s.smoothing_length, {n});
-    write_dataset(g, "mass", H5T_NATIVE_DOUBLE, s.mass, {n});
-    write_dataset(g, "material", H5T_NATIVE_INT, s.material, {n});
-    const std::vector<char> none(s.spalled ? 0 : n, 0);
-    write_dataset(g, "spalled", H5T_NATIVE_CHAR, s.spalled ? s.spalled : none.data(), {n});
-    if (s.deviatoric_stress) {
-      write_dataset(g, "deviatoric_stress", H5T_NATIVE_DOUBLE, s.deviatoric_stress, {n, 6});
-      write_dataset(g, "plastic_strain", H5T_NATIVE_DOUBLE, s.plastic_strain, {n});
-    }
-    if (s.damage) write_dataset(g, "damage", H5T_NATIVE_DOUBLE, s.damage, {n});
+    for_each_snapshot_field([&](const SnapshotField& f, const auto* values) {
+      using T = std::remove_const_t<std::remove_pointer_t<decltype(values)>>;
+      const hsize_t c = snapshot_components(f.shape, s.dimension);
+      if (!values && optional(f)) return present.push_back(false);
+      present.push_back(true);
+      const std::vector<T> zeros(values || f.presence != SnapshotPresence::flag ? 0 : s.n * c, T{});
+      const std::vector<hsize_t> dims = f.shape == SnapshotShape::scalar ? std::vector<hsize_t>{s.n} : std::vector<hsize_t>{s.n, c};
+      write_dataset(g, f.name, native_type<T>(), values ? values : zeros.data(), dims);
+    }, s);
     check(H5Fflush(impl_->file, H5F_SCOPE_GLOBAL), "the snapshot");  // a full disk is found here
   });
-  impl_->snapshots.push_back({name, s.time, s.n, s.deviatoric_stress != nullptr, s.damage != nullptr});
+  impl_->snapshots.push_back({name, s.time, s.n, present});
 }
 
 void RunFile::write_gauges(const std::vector<GaugeTrace>& gauges) {

@@ -1,6 +1,7 @@
 #include "stresswave/sim/run_reader.hpp"
 
 #include <stdexcept>
+#include <type_traits>
 
 #include <fmt/format.h>
 #include <hdf5.h>
@@ -100,9 +101,12 @@ std::string snapshot_name(std::size_t index) { return fmt::format("{:05d}", inde
 }  // namespace
 
 SnapshotView Snapshot::view() const {
-  return {time,           dimension,      n,           position.data(),         velocity.data(),
-          density.data(), pressure.data(), specific_energy.data(), smoothing_length.data(), mass.data(),
-          material.data(), spalled.data(), nullptr, nullptr, damage.empty() ? nullptr : damage.data()};
+  SnapshotView v{};
+  v.time = time, v.dimension = dimension, v.n = n;
+  for_each_snapshot_field([](const SnapshotField&, auto& pointer, const auto& values) {
+    pointer = values.empty() ? nullptr : values.data();
+  }, v, *this);
+  return v;
 }
 
 RunReader::RunReader(const std::string& path) : path_(path) {
@@ -138,24 +142,29 @@ Snapshot RunReader::snapshot(std::size_t index) const {
   Group g(H5Gopen2(file_, object.c_str(), H5P_DEFAULT));
   Snapshot s;
   s.time = times_[index];
-  s.density = dataset<double>(g, "density", H5T_NATIVE_DOUBLE, 0, path_, object);
-  s.n = s.density.size();
-  s.position = dataset<double>(g, "position", H5T_NATIVE_DOUBLE, 0, path_, object);
-  if (s.n == 0 || s.position.size() % s.n != 0) fail(path_, fmt::format("{}/position does not hold N x D values", object));
-  s.dimension = static_cast<int>(s.position.size() / s.n);
-  const std::size_t nd = s.n * static_cast<std::size_t>(s.dimension);
-  s.velocity = dataset<double>(g, "velocity", H5T_NATIVE_DOUBLE, nd, path_, object);
-  s.pressure = dataset<double>(g, "pressure", H5T_NATIVE_DOUBLE, s.n, path_, object);
-  s.specific_energy = dataset<double>(g, "specific_energy", H5T_NATIVE_DOUBLE, s.n, path_, object);
-  s.smoothing_length = dataset<double>(g, "smoothing_length", H5T_NATIVE_DOUBLE, s.n, path_, object);
-  s.mass = dataset<double>(g, "mass", H5T_NATIVE_DOUBLE, s.n, path_, object);
-  s.material = dataset<int>(g, "material", H5T_NATIVE_INT, s.n, path_, object);
+  // N and the dimension from the geometry's N x D, then every field (for_each_snapshot_field).
+  for_each_snapshot_field([&](const SnapshotField& f, auto&) {
+    if (f.shape != SnapshotShape::points) return;
+    if (H5Lexists(g, f.name, H5P_DEFAULT) <= 0) fail(path_, fmt::format("{} has no dataset '{}'", object, f.name));
+    Dataset set(H5Dopen2(g, f.name, H5P_DEFAULT));
+    Space space(H5Dget_space(set));
+    hsize_t dims[2] = {0, 0};
+    if (H5Sget_simple_extent_ndims(space) != 2 || H5Sget_simple_extent_dims(space, dims, nullptr) < 0 || dims[0] == 0)
+      fail(path_, fmt::format("{}/{} does not hold N x D values", object, f.name));
+    s.n = dims[0], s.dimension = static_cast<int>(dims[1]);
+  }, s);
+  for_each_snapshot_field([&](const SnapshotField& f, auto& values) {
+    using T = typename std::decay_t<decltype(values)>::value_type;
+    const std::size_t count = s.n * snapshot_components(f.shape, s.dimension);
+    if (f.presence != SnapshotPresence::always && H5Lexists(g, f.name, H5P_DEFAULT) <= 0) {
+      if (f.presence == SnapshotPresence::flag) values.assign(count, T{});
+      return;
+    }
+    values = dataset<T>(g, f.name, hdf5::native_type<T>(), count, path_, object);
+  }, s);
   for (int m : s.material)
     if (m < 0 || static_cast<std::size_t>(m) >= materials_.size())
       fail(path_, fmt::format("{}/material holds {}, the file names {} materials", object, m, materials_.size()));
-  s.spalled = H5Lexists(g, "spalled", H5P_DEFAULT) > 0 ? dataset<char>(g, "spalled", H5T_NATIVE_CHAR, s.n, path_, object)
-                                                       : std::vector<char>(s.n, 0);
-  if (H5Lexists(g, "damage", H5P_DEFAULT) > 0) s.damage = dataset<double>(g, "damage", H5T_NATIVE_DOUBLE, s.n, path_, object);
   return s;
 }
 

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <optional>
 #include <stdexcept>
+#include <string_view>
 #include <type_traits>
 
 #include <fmt/format.h>
@@ -302,22 +303,28 @@ class Solver {
     return {counts.begin(), counts.end()};
   }
   std::size_t particles() const { return ranks_ ? ranks_->total() : P_.size(); }
+  // The snapshot fields (simulation.hpp) that this run has, each the Particles field of its name;
+  // the masses are those the particles weigh (`mass`: rings in axisymmetric runs).
   static SnapshotView view(const Particles<D>& P, const std::vector<double>& mass, double time, bool strength, bool spalls) {
-    return {time,
-            D,
-            P.size(),
-            reinterpret_cast<const double*>(P.x.data()),
-            reinterpret_cast<const double*>(P.v.data()),
-            P.rho.data(),
-            P.p.data(),
-            P.e.data(),
-            P.h.data(),
-            mass.data(),
-            P.material.data(),
-            P.spalled.data(),
-            strength ? reinterpret_cast<const double*>(P.stress.data()) : nullptr,
-            strength ? P.plastic_strain.data() : nullptr,
-            spalls ? P.damage.data() : nullptr};
+    SnapshotView s{};
+    s.time = time, s.dimension = D, s.n = P.size();
+    for_each_snapshot_field([&](const SnapshotField& f, auto& pointer) {
+      using T = std::remove_const_t<std::remove_pointer_t<std::decay_t<decltype(pointer)>>>;
+      pointer = nullptr;
+      if ((f.presence == SnapshotPresence::strength && !strength) || (f.presence == SnapshotPresence::spall && !spalls)) return;
+      Particles<D>::for_each_field(P, [&](const FieldInfo& p, const auto& field) {
+        using V = typename std::decay_t<decltype(field)>::value_type;
+        if (std::string_view(p.name) != f.name) return;
+        if constexpr (std::is_same_v<V, T>) pointer = field.data();
+        else if constexpr (!std::is_arithmetic_v<V>) {
+          if constexpr (std::is_same_v<typename V::Scalar, T>)
+            if (snapshot_components(f.shape, D) == V::RowsAtCompileTime) pointer = reinterpret_cast<const T*>(field.data());
+        }
+      });
+      if (!pointer) throw std::logic_error(fmt::format("the snapshot field {} is no particle field of its type", f.name));
+    }, s);
+    s.mass = mass.data();
+    return s;
   }
   // The snapshot to the observer; across ranks rank 0 gathers every rank's particles for it.
   void snapshot(RunObserver& observer, double time) {

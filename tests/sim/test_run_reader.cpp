@@ -33,6 +33,9 @@ sim::Snapshot numbered_snapshot(double time, std::size_t n, double offset) {
     s.smoothing_length.push_back(k + 0.8);
     s.mass.push_back(k + 0.9);
     s.material.push_back(static_cast<int>(i % 2));
+    s.spalled.push_back(static_cast<char>(i % 3 == 0));
+    s.deviatoric_stress.insert(s.deviatoric_stress.end(), {k + 0.11, k + 0.12, k + 0.13, k + 0.14, k + 0.15, k + 0.16});
+    s.plastic_strain.push_back(k + 0.17);
     s.damage.push_back(k + 0.95);
   }
   return s;
@@ -50,6 +53,9 @@ void expect_same(const sim::Snapshot& a, const sim::Snapshot& b) {
   EXPECT_EQ(a.smoothing_length, b.smoothing_length);
   EXPECT_EQ(a.mass, b.mass);
   EXPECT_EQ(a.material, b.material);
+  EXPECT_EQ(a.spalled, b.spalled);
+  EXPECT_EQ(a.deviatoric_stress, b.deviatoric_stress);
+  EXPECT_EQ(a.plastic_strain, b.plastic_strain);
   EXPECT_EQ(a.damage, b.damage);
 }
 

@@ -13,7 +13,8 @@
 
 namespace stresswave::sim {
 
-// One snapshot's particle fields, owned; vectors are flat N x dimension arrays.
+// One snapshot's particle fields (those of for_each_snapshot_field, simulation.hpp), owned;
+// vectors are flat N x components arrays.
 struct Snapshot {
   double time = 0.0;
   int dimension = 0;
@@ -21,6 +22,7 @@ struct Snapshot {
   std::vector<double> position, velocity, density, pressure, specific_energy, smoothing_length, mass;
   std::vector<int> material;
   std::vector<char> spalled;  // all 0 in files written before the field existed
+  std::vector<double> deviatoric_stress, plastic_strain;  // 6 per particle, 1; empty without strength
   std::vector<double> damage;  // empty where no material of the run can spall
 
   // The non-owning view the shadowgraph functions take; valid while this Snapshot lives.

@@ -28,6 +28,51 @@ struct SnapshotView {
   const double* damage = nullptr;  // where some material can spall (else null): D in [0, 1]
 };
 
+// A snapshot field's values per particle: N x dimension (the geometry, or a vector), 6 (a
+// symmetric tensor, XDMF's Tensor6 order) or 1.
+enum class SnapshotShape { points, vector, tensor6, scalar };
+
+// When a snapshot carries the field.
+enum class SnapshotPresence {
+  always,
+  flag,      // always written (zeros where a view has none); files from before it read as zeros
+  strength,  // where some material has strength
+  spall,     // where some material can spall
+};
+
+struct SnapshotField {
+  const char* name;  // the dataset in run.h5, the attribute in run.xdmf and the Particles field
+  const char* unit;
+  SnapshotShape shape;
+  SnapshotPresence presence;
+};
+
+inline int snapshot_components(SnapshotShape shape, int dimension) {
+  return shape == SnapshotShape::tensor6 ? 6 : shape == SnapshotShape::scalar ? 1 : dimension;
+}
+
+// visit(SnapshotField, s.member...) for every snapshot field, on SnapshotViews (pointers) or
+// run_reader.hpp's Snapshots (vectors), several side by side; in run.xdmf's order. RunFile
+// writes, run.xdmf lists and RunReader reads these; the solver's view takes the Particles
+// field of each name (particles.hpp).
+template <class Visit, class... S>
+void for_each_snapshot_field(Visit&& visit, S&... s) {
+  using Sh = SnapshotShape;
+  using P = SnapshotPresence;
+  visit(SnapshotField{"position", "m", Sh::points, P::always}, s.position...);
+  visit(SnapshotField{"density", "kg/m3", Sh::scalar, P::always}, s.density...);
+  visit(SnapshotField{"pressure", "Pa", Sh::scalar, P::always}, s.pressure...);
+  visit(SnapshotField{"specific_energy", "J/kg", Sh::scalar, P::always}, s.specific_energy...);
+  visit(SnapshotField{"smoothing_length", "m", Sh::scalar, P::always}, s.smoothing_length...);
+  visit(SnapshotField{"mass", "kg", Sh::scalar, P::always}, s.mass...);
+  visit(SnapshotField{"material", "1", Sh::scalar, P::always}, s.material...);
+  visit(SnapshotField{"spalled", "1", Sh::scalar, P::flag}, s.spalled...);
+  visit(SnapshotField{"plastic_strain", "1", Sh::scalar, P::strength}, s.plastic_strain...);
+  visit(SnapshotField{"deviatoric_stress", "Pa", Sh::tensor6, P::strength}, s.deviatoric_stress...);
+  visit(SnapshotField{"damage", "1", Sh::scalar, P::spall}, s.damage...);
+  visit(SnapshotField{"velocity", "m/s", Sh::vector, P::always}, s.velocity...);
+}
+
 struct GaugeTrace {
   std::string name, quantity, unit;
   std::optional<double> distance_m;  // from the charge, when the scene gives it
