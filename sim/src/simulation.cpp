@@ -145,11 +145,11 @@ class Solver {
     }
     P_.resize(n), R.resize(rings ? n : 0);
     if (mirror_) M.assign(mirror_->mass().begin(), mirror_->mass().begin() + n), columns.emplace_back(M);
-    if (v_half_.size() == n) {  // within a step (at the start, before any, there is none)
-      for (auto* c : {&e_half_, &rho_half_}) columns.emplace_back(*c);
-      columns.emplace_back(v_half_);
-      if (strength_) columns.emplace_back(stress_half_), columns.emplace_back(plastic_strain_half_);
-    }
+    if (halves_)  // within a step (at the start, before any, there is none)
+      Particles<D>::for_each_rate([&](auto field, auto, auto kind) {
+        if constexpr (kind != Advance::bounded)
+          if (advanced(kind)) columns.emplace_back(half_.*field);
+      });
     // Within reach of an owned particle i: r < (1 + skin) (h_i + h_j) support / 2 at the build;
     // two such reaches with summation density.
     const double h_max = ranks_->max(n > 0 ? *std::max_element(P_.h.begin(), P_.h.begin() + n) : 0.0);
@@ -186,7 +186,19 @@ class Solver {
     }
     if (ranks_) P_.resize(owned);
   }
-  // Half a step of velocity, energy and density; the fixed particles' rates are what the
+  // Whether this run advances fields of that kind (particles.hpp, for_each_rate).
+  bool advanced(Advance kind) const { return kind != Advance::solid || strength_; }
+  // Particle i's field by dt with its rate (a solid field without a rate is left alone).
+  template <class Field, class Rate, Advance A>
+  void advance_field(Field field, Rate rate, std::integral_constant<Advance, A>, std::size_t i, double dt) {
+    if constexpr (!std::is_null_pointer_v<Rate>) {
+      if (A == Advance::solid && P_.damage[i] >= 1.0) return;  // failed: no deviatoric stress
+      auto& f = (P_.*field)[i];
+      if constexpr (A == Advance::bounded) f = std::clamp(f + dt * (P_.*rate)[i], rates_.alpha_min, rates_.alpha);
+      else f += dt * (P_.*rate)[i];
+    }
+  }
+  // Half a step of every state field with a rate; the fixed particles' rates are what the
   // moving ones push into them, summed into the boundary's momentum and work.
   void kick(double half_dt) {
     const std::size_t n = P_.size();
@@ -199,22 +211,13 @@ class Solver {
         work += M[i] * P_.de_dt[i];
         continue;
       }
-      P_.v[i] += half_dt * P_.dv_dt[i];
-      P_.e[i] += half_dt * P_.de_dt[i];
-      P_.rho[i] += half_dt * P_.drho_dt[i];
-      // (kept within [alpha_min, alpha], where the equation holds it)
-      P_.alpha[i] = std::clamp(P_.alpha[i] + half_dt * P_.dalpha_dt[i], rates_.alpha_min, rates_.alpha);
+      Particles<D>::for_each_rate([&](auto field, auto rate, auto kind) {
+        if (advanced(kind)) advance_field(field, rate, kind, i, half_dt);
+      });
     }
     for (int a = 0; a < D; ++a) boundary_impulse_[a] += half_dt * reaction[a];
     boundary_work_ += half_dt * work;
-    if (strength_) advance_stress(half_dt);
-  }
-  // S by half_dt with its rate, then back onto the yield surface (fixed particles never change).
-  void advance_stress(double half_dt) {
-#pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < P_.size(); ++i)
-      if (!P_.fixed[i] && P_.damage[i] < 1.0) P_.stress[i] += half_dt * P_.stress_rate[i];  // (failed: none)
-    return_to_yield(P_, scene_.materials);
+    if (strength_) return_to_yield(P_, scene_.materials);
   }
   void drift(double dt) {
     const std::size_t n = P_.size();
@@ -247,33 +250,33 @@ class Solver {
     if (strength_) add_shear_to_sound_speed(P_, scene_.materials);
   }
   // The state half a step on with the old rates, for the new rates; the half-step state is
-  // kept (in members: never reallocated) for the second kick.
+  // kept (in half_: never reallocated) for the second kick.
   void predict(double half_dt) {
     const std::size_t n = P_.size();
-    v_half_.resize(n);
-    e_half_.resize(n);
-    rho_half_.resize(n);
+    Particles<D>::for_each_rate([&](auto field, auto, auto kind) {
+      if constexpr (kind != Advance::bounded)
+        if (advanced(kind)) (half_.*field).resize(n);
+    });
+    halves_ = true;
 #pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) {
-      v_half_[i] = P_.v[i], e_half_[i] = P_.e[i], rho_half_[i] = P_.rho[i];
-      if (P_.fixed[i]) continue;
-      P_.v[i] += half_dt * P_.dv_dt[i];
-      P_.e[i] += half_dt * P_.de_dt[i];
-      P_.rho[i] += half_dt * P_.drho_dt[i];
-    }
-    if (strength_) {
-      stress_half_ = P_.stress, plastic_strain_half_ = P_.plastic_strain;
-      advance_stress(half_dt);
-    }
+    for (std::size_t i = 0; i < n; ++i)
+      Particles<D>::for_each_rate([&](auto field, auto rate, auto kind) {
+        if constexpr (kind != Advance::bounded) {
+          if (!advanced(kind)) return;
+          (half_.*field)[i] = (P_.*field)[i];
+          if (!P_.fixed[i]) advance_field(field, rate, kind, i, half_dt);
+        }
+      });
+    if (strength_) return_to_yield(P_, scene_.materials);
   }
   void restore_half_step() {
     const bool summed = rates_.continuity == Continuity::summation;  // then rho is the new sum
 #pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < P_.size(); ++i) {
-      P_.v[i] = v_half_[i], P_.e[i] = e_half_[i];
-      if (!summed) P_.rho[i] = rho_half_[i];
-    }
-    if (strength_) P_.stress.swap(stress_half_), P_.plastic_strain.swap(plastic_strain_half_);
+    for (std::size_t i = 0; i < P_.size(); ++i)
+      Particles<D>::for_each_rate([&](auto field, auto, auto kind) {
+        if constexpr (kind != Advance::bounded)
+          if (advanced(kind) && !(kind == Advance::continuity && summed)) (P_.*field)[i] = (half_.*field)[i];
+      });
   }
   Totals<D> totals() const {
     Totals<D> t;
@@ -442,12 +445,10 @@ class Solver {
   RateSettings rates_;
   NeighbourCache<D> neighbours_;
   ClustersInSupport in_support_;  // found by the density pass, for the force pass on the same state
-  std::vector<Vec<D>> v_half_;  // the half-step state while the predicted one is evaluated
-  std::vector<double> e_half_, rho_half_;
+  Particles<D> half_;  // the half-step state of for_each_rate's fields while the predicted one is evaluated
+  bool halves_ = false;  // half_ holds them (from the first step on)
   bool strength_ = false;  // some material has strength: the deviatoric stress is advanced
   const bool spalls_ = std::any_of(scene_.materials.begin(), scene_.materials.end(), [](const Material& m) { return m.can_spall(); });
-  std::vector<Vec<6>> stress_half_;
-  std::vector<double> plastic_strain_half_;
   double pair_evaluations_ = 0.0;
   std::optional<AxisMirror<D>> mirror_;  // the axis, or symmetry planes
   std::array<bool, D> planes_{};  // the mirror's planes, and whether they make rings (axisymmetric)

@@ -2,7 +2,9 @@
 // The particle state as a structure of arrays: one vector per field, indexed by particle.
 // Every field is declared once more in for_each_field, with its name, unit and role; what
 // handles all fields (resize, the spatial reordering, the checkpoint) goes through that list,
-// so that a new field is a member and one line there.
+// so that a new field is a member and one line there. A state field with a rate is also one
+// line in for_each_rate, which the leapfrog steps through; one in run.h5's snapshots is one
+// line in for_each_snapshot_field (simulation.hpp), under the same name.
 #include <cstddef>
 #include <type_traits>
 #include <vector>
@@ -22,6 +24,18 @@ struct FieldInfo {
   const char* unit;  // SI; "1" for counts and flags
   FieldRole role;
 };
+
+// How the leapfrog (simulation.cpp) advances a state field with its rate.
+enum class Advance {
+  leapfrog,    // kicked; predicted to the half step for the rates there, then put back
+  continuity,  // as leapfrog, but not put back where summation density has set it anew
+  bounded,     // kicked only, and kept within the viscosity switch's [alpha_min, alpha]
+  solid,       // as leapfrog where some material has strength, in undamaged particles only, then
+               // returned to the yield surface; a solid field without a rate is changed by that
+               // return, and kept and put back with the others
+};
+template <Advance A>
+inline constexpr std::integral_constant<Advance, A> advance{};
 
 // The components of a symmetric tensor stored as a Vec<6> (XDMF's Tensor6 order).
 namespace Stress {
@@ -91,6 +105,20 @@ struct Particles {
     visit(FieldInfo{"viscosity_alpha_rate", "1/s", R::derived}, P.dalpha_dt);
     visit(FieldInfo{"balsara_factor", "1", R::derived}, P.balsara);
     visit(FieldInfo{"deviatoric_stress_rate", "Pa/s", R::derived}, P.stress_rate);
+  }
+
+  // visit(&Particles::field, &Particles::rate or nullptr, advance<...>) for every state field
+  // that the time integration advances.
+  template <class Visit>
+  static void for_each_rate(Visit&& visit) {
+    using A = Advance;
+    using P = Particles;
+    visit(&P::v, &P::dv_dt, advance<A::leapfrog>);
+    visit(&P::e, &P::de_dt, advance<A::leapfrog>);
+    visit(&P::rho, &P::drho_dt, advance<A::continuity>);
+    visit(&P::alpha, &P::dalpha_dt, advance<A::bounded>);
+    visit(&P::stress, &P::stress_rate, advance<A::solid>);
+    visit(&P::plastic_strain, nullptr, advance<A::solid>);
   }
 
   std::size_t size() const { return x.size(); }
