@@ -241,7 +241,7 @@ void rates(Particles<D>& P, const ClusterList& clusters, const ClustersInSupport
           const double pi_ij = Rings ? pi_monaghan * ring_weight : pi_monaghan;
           const double m_j = Rings ? ring_mass[j] : m[j];
           // Between two materials the pair carries the contact's pressure, the acoustic solution
-          // of the Riemann problem between the two (docs/equations.md "Contact of two
+          // of the Riemann problem between the two (docs/equations.md "Between two
           // materials"), and only compression: a solid in tension does not pull the air after it
           // (the interface would open), it lets go. The air beside a solid's face so takes the
           // pressure its own impedance allows, not the face's.
