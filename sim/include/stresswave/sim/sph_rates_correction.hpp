@@ -5,6 +5,10 @@
 // which is exact for a linear velocity field however incomplete the support (a free surface),
 // where G alone takes only part of the gradient (M = I only within a full support).
 
+#include <cmath>
+
+#include <Eigen/Dense>
+
 namespace stresswave::sim {
 
 // The least det M / (tr M / D)^D that is inverted: M is a sum of V_j |dW/dr| / r x_ij (x) x_ij,
@@ -19,35 +23,14 @@ constexpr double least_moment_ratio = 1e-2;
 // it was, where M fails the guard above.
 template <int D>
 bool correct_gradient(double (&grad_v)[3][3], const double (&M)[3][3]) {
-  double inverse[3][3] = {};
-  double det = 0.0, trace = 0.0;
-  if constexpr (D == 1) {
-    det = trace = M[0][0];
-    inverse[0][0] = 1.0 / det;
-  } else if constexpr (D == 2) {
-    det = M[0][0] * M[1][1] - M[0][1] * M[1][0];
-    trace = M[0][0] + M[1][1];
-    inverse[0][0] = M[1][1] / det, inverse[0][1] = -M[0][1] / det;
-    inverse[1][0] = -M[1][0] / det, inverse[1][1] = M[0][0] / det;
-  } else {
-    for (int a = 0; a < 3; ++a)
-      for (int b = 0; b < 3; ++b)  // the cofactor of M[b][a]
-        inverse[a][b] = M[(b + 1) % 3][(a + 1) % 3] * M[(b + 2) % 3][(a + 2) % 3] -
-                        M[(b + 1) % 3][(a + 2) % 3] * M[(b + 2) % 3][(a + 1) % 3];
-    det = M[0][0] * inverse[0][0] + M[0][1] * inverse[1][0] + M[0][2] * inverse[2][0];
-    trace = M[0][0] + M[1][1] + M[2][2];
-    for (auto& row : inverse)
-      for (double& x : row) x /= det;
-  }
-  double scale = 1.0;
-  for (int d = 0; d < D; ++d) scale *= trace / D;
-  if (!(trace > 0.0 && det > least_moment_ratio * scale)) return false;
-  double out[3][3] = {};
+  Eigen::Matrix<double, D, D> moment, gradient;
   for (int a = 0; a < D; ++a)
-    for (int b = 0; b < D; ++b)
-      for (int c = 0; c < D; ++c) out[a][b] += grad_v[a][c] * inverse[c][b];
+    for (int b = 0; b < D; ++b) moment(a, b) = M[a][b], gradient(a, b) = grad_v[a][b];
+  const double det = moment.determinant(), trace = moment.trace();
+  if (!(trace > 0.0 && det > least_moment_ratio * std::pow(trace / D, D))) return false;
+  const Eigen::Matrix<double, D, D> corrected = gradient * moment.inverse();
   for (int a = 0; a < D; ++a)
-    for (int b = 0; b < D; ++b) grad_v[a][b] = out[a][b];
+    for (int b = 0; b < D; ++b) grad_v[a][b] = corrected(a, b);
   return true;
 }
 
