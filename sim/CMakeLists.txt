@@ -16,6 +16,7 @@ add_library(stresswave_sim
   src/sph_rates_reference.cpp
   src/sph_rates_quadratic.cpp
   src/total_lagrangian.cpp
+  src/stress_deconvolution.cpp
   src/summation_density.cpp
   src/axis_mirror.cpp
   src/smoothing_length.cpp

@@ -305,6 +305,7 @@ void read_sph(TomlReader t, Scene& scene) {
   s.balsara = t.boolean_or("balsara", s.balsara);
   s.conductivity_alpha = t.number_or("conductivity_alpha", s.conductivity_alpha, Bounds::non_negative());
   s.kernel_correction = t.boolean_or("kernel_correction", s.kernel_correction);
+  s.deconvolve_stress = t.boolean_or("deconvolve_stress", s.deconvolve_stress);
   s.strength_gradient = read_enum<sim::StrengthGradient>(
       t, "strength_gradient",
       {{"kernel", sim::StrengthGradient::kernel},
@@ -348,12 +349,12 @@ void check_strength_gradient(const TomlReader& t, const Scene& scene) {
   });
   if (scene.dimension != 2 || scene.geometry != sim::Geometry::planar || mirrored || !one_solid ||
       s.continuity == sim::Continuity::summation || s.pressure_gradient == sim::PressureGradient::grad_h ||
-      s.energy != sim::EnergyEquation::compatible || s.kernel_correction ||
+      s.energy != sim::EnergyEquation::compatible || s.kernel_correction || s.deconvolve_stress ||
       s.viscosity_switch != sim::ViscositySwitch::none || s.balsara || s.conductivity_alpha != 0.0)
     t.fail("strength_gradient",
            fmt::format("\"{}\" needs dimension = 2, planar geometry, no mirror, every region of one material with "
                        "shear_modulus, continuity \"mass\" or \"volume\", energy \"compatible\", no kernel_correction, "
-                       "viscosity_switch, balsara or conductivity_alpha; allowed otherwise: \"kernel\"",
+                       "deconvolve_stress, viscosity_switch, balsara or conductivity_alpha; allowed otherwise: \"kernel\"",
                        total_lagrangian ? "total_lagrangian" : "quadratic"));
   if (!total_lagrangian) return;
   const sim::Material& solid = scene.materials[scene.regions.front().material];

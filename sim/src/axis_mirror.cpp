@@ -20,21 +20,27 @@ double radius(const Particles<D>& P, std::size_t i) {
   return std::max(P.x[i][1], 0.1 * P.h0[i]);
 }
 
+// A symmetric tensor's mirror image in the planes of the mask: the off-diagonal components with
+// exactly one mirrored index change sign (a reflection in x_a = 0 is diag(..., -1, ...)).
+Vec<6> tensor_image(Vec<6> t, unsigned planes) {
+  const auto flipped = [planes](int a) { return (planes >> a & 1u) != 0; };
+  if (flipped(0) != flipped(1)) t[Stress::xy] = -t[Stress::xy];
+  if (flipped(0) != flipped(2)) t[Stress::xz] = -t[Stress::xz];
+  if (flipped(1) != flipped(2)) t[Stress::yz] = -t[Stress::yz];
+  return t;
+}
+
 // Particle k of P made its own mirror image in the planes of the mask: the components of every
-// vector along a mirrored axis change sign, and of every symmetric tensor the off-diagonal
-// components with exactly one mirrored index (a reflection in x_a = 0 is diag(..., -1, ...)).
+// vector along a mirrored axis change sign, and every symmetric tensor is imaged.
 template <int D>
 void make_image(Particles<D>& P, std::size_t k, unsigned planes) {
-  const auto flipped = [planes](int a) { return (planes >> a & 1u) != 0; };
   Particles<D>::for_each_field(P, [&](const FieldInfo&, auto& field) {
     using T = typename std::decay_t<decltype(field)>::value_type;
     if constexpr (std::is_same_v<T, Vec<D>>) {
       for (int a = 0; a < D; ++a)
-        if (flipped(a)) field[k][a] = -field[k][a];
+        if (planes >> a & 1u) field[k][a] = -field[k][a];
     } else if constexpr (std::is_same_v<T, Vec<6>>) {
-      if (flipped(0) != flipped(1)) field[k][Stress::xy] = -field[k][Stress::xy];
-      if (flipped(0) != flipped(2)) field[k][Stress::xz] = -field[k][Stress::xz];
-      if (flipped(1) != flipped(2)) field[k][Stress::yz] = -field[k][Stress::yz];
+      field[k] = tensor_image(field[k], planes);
     }
   });
 }
@@ -126,6 +132,17 @@ void AxisMirror<D>::take_pressure(Particles<D>& P) const {
   const std::size_t n = P.size();
   std::copy(mirrored_.p.begin(), mirrored_.p.begin() + n, P.p.begin());
   std::copy(mirrored_.c.begin(), mirrored_.c.begin() + n, P.c.begin());
+}
+
+template <int D>
+void AxisMirror<D>::image_stress(std::size_t n) {
+  Particles<D>& M = mirrored_;
+  const bool strength = M.stress.size() == M.size();
+  for (std::size_t g = 0; g < ghosts_.size(); ++g) {
+    const std::size_t i = ghosts_[g].source;
+    M.p[n + g] = M.p[i];
+    if (strength) M.stress[n + g] = tensor_image(M.stress[i], ghosts_[g].planes);
+  }
 }
 
 template <int D>

@@ -27,6 +27,7 @@
 #include "stresswave/sim/spatial_order.hpp"
 #include "stresswave/sim/sph_rates.hpp"
 #include "stresswave/sim/strength.hpp"
+#include "stresswave/sim/stress_deconvolution.hpp"
 #include "stresswave/sim/summation_density.hpp"
 #include "stresswave/sim/time_step.hpp"
 #include "stresswave/sim/total_lagrangian.hpp"
@@ -118,6 +119,9 @@ class Solver {
     stressed_fixed_ = strength_ && (rates_.strength_gradient == StrengthGradient::quadratic || total_lagrangian);
     if (total_lagrangian && ranks_) throw std::invalid_argument("total Lagrangian SPH runs on one process, not across MPI ranks");
     if (total_lagrangian) total_lagrangian_.emplace(P_, scene.materials, rates_, scene.sph.hourglass);
+    if (scene.sph.deconvolve_stress && ranks_)
+      throw std::invalid_argument("sph.deconvolve_stress runs on one process, not across MPI ranks");
+    if (scene.sph.deconvolve_stress) deconvolution_.emplace();
     rings_ = scene.geometry == Geometry::axisymmetric;
     for (int a = 0; a < D; ++a) planes_[a] = scene.mirror[a] || (rings_ && a == 1);
     if (std::find(planes_.begin(), planes_.end(), true) != planes_.end()) mirror_.emplace(P_, planes_, rings_, scene.sph.continuity);
@@ -190,8 +194,16 @@ class Solver {
     update_pressure_and_sound_speed(S, scene_.materials);
     if (strength_) add_shear_to_sound_speed(S, scene_.materials);
     RingTerms* rings = mirror_ ? mirror_->ring_terms() : nullptr;
-    if (total_lagrangian_) total_lagrangian_->rates(S);
-    else compute_rates(S, neighbours_.clusters(), rates_, periodic_, summed ? &in_support_ : nullptr, rings);
+    if (total_lagrangian_) {
+      total_lagrangian_->rates(S);
+    } else {
+      if (deconvolution_) {
+        deconvolution_->apply(S, P_.size(), neighbours_.clusters(), periodic_);
+        if (mirror_) mirror_->image_stress(P_.size());
+      }
+      compute_rates(S, neighbours_.clusters(), rates_, periodic_, summed ? &in_support_ : nullptr, rings);
+      if (deconvolution_) deconvolution_->restore(S);
+    }
     double pairs = 0.0;
     const std::size_t owned = ranks_ ? ranks_->owned() : P_.size();
 #pragma omp parallel for schedule(static) reduction(+ : pairs)
@@ -478,6 +490,7 @@ class Solver {
   std::optional<GradH> grad_h_;  // with the grad-h scheme: h solved in the density pass
   Particles<D> half_;  // the half-step state of for_each_rate's fields while the predicted one is evaluated
   bool halves_ = false;  // half_ holds them (from the first step on)
+  std::optional<StressDeconvolution<D>> deconvolution_;  // sph.deconvolve_stress
   bool strength_ = false;  // some material has strength: the deviatoric stress is advanced
   bool stressed_fixed_ = false;  // fixed particles carry stress (stressed_at_rest)
   std::optional<TotalLagrangian<D>> total_lagrangian_;  // its reference configuration, with that scheme

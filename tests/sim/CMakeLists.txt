@@ -18,6 +18,7 @@ add_executable(sim_tests
   test_rates_reference.cpp
   test_watchdog.cpp
   test_viscosity_switch.cpp
+  test_stress_deconvolution.cpp
   test_through_thickness.cpp
   test_detonation.cpp
   test_spacing_jump.cpp

@@ -57,6 +57,9 @@ class AxisMirror {
                          ClustersInSupport* in_support);
   // After the EOS on the mirrored set: pressure and sound speed back to the particles.
   void take_pressure(Particles<D>& particles) const;
+  // The pressure and stress of the first n members of the mirrored set (the particles), changed
+  // after the EOS (stress_deconvolution.hpp), given to their ghosts again as mirror images.
+  void image_stress(std::size_t n);
   // The ring terms of the mirrored set for the rates (rings only; else null).
   RingTerms* ring_terms() { return rings_ ? &terms_ : nullptr; }
   // After the rates on the mirrored set: the particles' rates, and the normaliser R for the next.

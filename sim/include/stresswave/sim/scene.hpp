@@ -88,6 +88,7 @@ struct SphSettings {
   bool balsara = false;              // the Balsara (1995) shear limiter on the viscosity
   double conductivity_alpha = 0.0;   // Price (2008) artificial conductivity (0: none)
   bool kernel_correction = false;    // the velocity gradient of dS/dt corrected (Randles and Libersky 1996)
+  bool deconvolve_stress = false;    // the forces read the stress deconvolved of the kernel (stress_deconvolution.hpp)
   StrengthGradient strength_gradient = StrengthGradient::kernel;
   double hourglass = 10.0;  // total Lagrangian SPH's hourglass coefficient (Ganzenmueller 2015); the others take none
   std::optional<double> fixed_dt;  // seconds; empty: CFL
