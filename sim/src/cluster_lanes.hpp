@@ -4,6 +4,7 @@
 // empty lane holds a particle far beyond every support, at rest and with no mass: every pair
 // with it is zero, so that no lane needs a mask.
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <utility>
 #include <vector>
@@ -42,6 +43,24 @@ struct LanePositions {
     d2 = D < 3 ? 0.0 : separation<D, Wrap>(x_i2, x2[j], L2);
   }
 };
+
+// body(l, j, r) for every lane j of particle i's clusters, l its place in the cluster and r the
+// distance |x_i - x_j|, eight lanes at a time (the body inlined into the vector loop).
+template <bool Wrap, int D, typename Body>
+void for_each_lane(const ClusterList& clusters, std::size_t i, const LanePositions<D>& lanes, double x_i0, double x_i1,
+                   double x_i2, const Body& body) {
+  constexpr int L = ClusterList::size;
+  for (std::size_t s = clusters.offset[i]; s < clusters.offset[i + 1]; ++s) {
+    const std::size_t first = static_cast<std::size_t>(L) * clusters.index[s];
+#pragma omp simd
+    for (int l = 0; l < L; ++l) {
+      const std::size_t j = first + l;
+      double d0, d1, d2;
+      lanes.template separation_from<Wrap>(x_i0, x_i1, x_i2, j, d0, d1, d2);
+      body(l, j, std::sqrt(d0 * d0 + d1 * d1 + d2 * d2));
+    }
+  }
+}
 
 // body.template operator()<f1, f2, ...>() with runtime flags as template arguments: a pair loop
 // compiled for each case (a wrap or none, one h or many), chosen per particle or per call.

@@ -21,7 +21,7 @@ constexpr double whole_support = 0.02;
 }  // namespace
 
 // Particle i against each neighbouring cluster, the cluster's eight particles in the vector
-// lanes (cluster_list.hpp), as the density pass does: an empty lane is far away and has no
+// lanes (cluster_lanes.hpp), as the density pass does: an empty lane is far away and has no
 // volume, so every sum over it is zero.
 template <int D>
 std::size_t StressDeconvolution<D>::apply(Particles<D>& S, std::size_t owned, const ClusterList& clusters,
@@ -61,25 +61,17 @@ std::size_t StressDeconvolution<D>::apply(Particles<D>& S, std::size_t owned, co
       for (int c = 0; c < T; ++c) s_i[c] = stress_[i][c];
     double support[L] = {}, foreign[L] = {}, lap_p[L] = {}, lap_s[T][L] = {};
     const auto pairs = [&]<bool Wrap, bool Stressed>() {
-      for (std::size_t s = clusters.offset[i]; s < clusters.offset[i + 1]; ++s) {
-        const std::size_t first = static_cast<std::size_t>(L) * clusters.index[s];
-#pragma omp simd
-        for (int l = 0; l < L; ++l) {
-          const std::size_t j = first + l;
-          double d0, d1, d2;
-          lanes.template separation_from<Wrap>(x_i0, x_i1, x_i2, j, d0, d1, d2);
-          const double r = std::sqrt(d0 * d0 + d1 * d1 + d2 * d2);
-          const double h_ij = 0.5 * (h_i + h[j]);
-          const double inside = r < Kernel::support * h_ij ? 1.0 : 0.0;
-          foreign[l] += material[j] != material_i ? inside : 0.0;
-          support[l] += V[j] * Kernel::value(r, h_ij);
-          // Brookshaw's pair weight 2 V_j W'(r) / r (W' vanishes at r = 0, i's own lane)
-          const double weight = 2.0 * V[j] * Kernel::derivative(r, h_ij) / std::max(r, 1e-300);
-          lap_p[l] += weight * (p_i - p[j]);
-          if constexpr (Stressed)
-            for (int c = 0; c < T; ++c) lap_s[c][l] += weight * (s_i[c] - stress_j[c][j]);
-        }
-      }
+      for_each_lane<Wrap>(clusters, i, lanes, x_i0, x_i1, x_i2, [&](int l, std::size_t j, double r) {
+        const double h_ij = 0.5 * (h_i + h[j]);
+        const double inside = r < Kernel::support * h_ij ? 1.0 : 0.0;
+        foreign[l] += material[j] != material_i ? inside : 0.0;
+        support[l] += V[j] * Kernel::value(r, h_ij);
+        // Brookshaw's pair weight 2 V_j W'(r) / r (W' vanishes at r = 0, i's own lane)
+        const double weight = 2.0 * V[j] * Kernel::derivative(r, h_ij) / std::max(r, 1e-300);
+        lap_p[l] += weight * (p_i - p[j]);
+        if constexpr (Stressed)
+          for (int c = 0; c < T; ++c) lap_s[c][l] += weight * (s_i[c] - stress_j[c][j]);
+      });
     };
     with_flags(pairs, periodic.near_face(S.x[i], reach), strength);
     double sum_support = 0.0, sum_foreign = 0.0, sum_p = 0.0, sum_s[T] = {};

@@ -50,19 +50,11 @@ void grad_h_density(Particles<D>& P, const ClusterList& clusters, const Periodic
       for (int it = 0;; ++it) {
         double w_sum[L] = {}, dh_sum[L] = {};
         const auto pairs = [&]<bool Wrap>() {
-          for (std::size_t s = clusters.offset[i]; s < clusters.offset[i + 1]; ++s) {
-            const std::size_t first = static_cast<std::size_t>(L) * clusters.index[s];
-#pragma omp simd
-            for (int l = 0; l < L; ++l) {
-              const std::size_t j = first + l;
-              double d0, d1, d2;
-              lanes.template separation_from<Wrap>(x_i0, x_i1, x_i2, j, d0, d1, d2);
-              const double r = std::sqrt(d0 * d0 + d1 * d1 + d2 * d2);
-              const double w = Kernel::value(r, h);
-              w_sum[l] += m[j] * w;
-              dh_sum[l] -= m[j] * (D * w + r * Kernel::derivative(r, h)) / h;
-            }
-          }
+          for_each_lane<Wrap>(clusters, i, lanes, x_i0, x_i1, x_i2, [&](int l, std::size_t j, double r) {
+            const double w = Kernel::value(r, h);
+            w_sum[l] += m[j] * w;
+            dh_sum[l] -= m[j] * (D * w + r * Kernel::derivative(r, h)) / h;
+          });
         };
         with_flags(pairs, wrap);
         rho = 0.0, drho_dh = 0.0;
