@@ -121,7 +121,11 @@ class Solver {
     if (total_lagrangian) total_lagrangian_.emplace(P_, scene.materials, rates_, scene.sph.hourglass);
     if (scene.sph.deconvolve_stress && ranks_)
       throw std::invalid_argument("sph.deconvolve_stress runs on one process, not across MPI ranks");
-    if (scene.sph.deconvolve_stress) deconvolution_.emplace();
+    if (scene.sph.deconvolve_stress) {
+      std::vector<char> solid;
+      for (const Material& m : scene.materials) solid.push_back(m.has_strength());
+      deconvolution_.emplace(std::move(solid));
+    }
     rings_ = scene.geometry == Geometry::axisymmetric;
     for (int a = 0; a < D; ++a) planes_[a] = scene.mirror[a] || (rings_ && a == 1);
     if (std::find(planes_.begin(), planes_.end(), true) != planes_.end()) mirror_.emplace(P_, planes_, rings_, scene.sph.continuity);

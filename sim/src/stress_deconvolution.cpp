@@ -28,7 +28,9 @@ std::size_t StressDeconvolution<D>::apply(Particles<D>& S, std::size_t owned, co
                                           const Periodicity<D>& periodic) {
   using Kernel = CubicSpline<D>;
   constexpr int L = ClusterList::size;
-  constexpr int T = 6;  // the stress tensor's components
+  // the components the pair sums read: xx; yy, xy and the hoop zz in 2D; xz, yz in 3D
+  constexpr int component[6] = {Stress::xx, Stress::yy, Stress::xy, Stress::zz, Stress::xz, Stress::yz};
+  constexpr int T = D == 1 ? 1 : D == 2 ? 4 : 6;
   const std::size_t n = S.size();
   if (clusters.particles() != n) throw std::logic_error("deconvolve_stress: the cluster list is of another set");
   const bool strength = S.stress.size() == n;
@@ -44,7 +46,7 @@ std::size_t StressDeconvolution<D>::apply(Particles<D>& S, std::size_t owned, co
   lane_copy(clusters, S.material.data(), -1.0, material_kept);
   lane_copy(clusters, p_.data(), 0.0, p_kept);
   if (strength)
-    for (int c = 0; c < T; ++c) lane_component(clusters, stress_, c, stress_kept[c]);
+    for (int c = 0; c < T; ++c) lane_component(clusters, stress_, component[c], stress_kept[c]);
   const LanePositions<D> lanes(x_j, periodic);
   const double *h = h_kept.data(), *V = volume_kept.data(), *material = material_kept.data(), *p = p_kept.data();
   const double* stress_j[T];
@@ -56,9 +58,11 @@ std::size_t StressDeconvolution<D>::apply(Particles<D>& S, std::size_t owned, co
     if (S.fixed[i]) continue;
     const double x_i0 = S.x[i][0], x_i1 = D > 1 ? S.x[i][D > 1 ? 1 : 0] : 0.0, x_i2 = D > 2 ? S.x[i][D > 2 ? 2 : 0] : 0.0;
     const double h_i = S.h[i], p_i = p_[i], material_i = S.material[i];
+    // a fluid's S is zero, and its support holds only its own material
+    const bool solid = strength && solid_[S.material[i]];
     double s_i[T] = {};
-    if (strength)
-      for (int c = 0; c < T; ++c) s_i[c] = stress_[i][c];
+    if (solid)
+      for (int c = 0; c < T; ++c) s_i[c] = stress_[i][component[c]];
     double support[L] = {}, foreign[L] = {}, lap_p[L] = {}, lap_s[T][L] = {};
     const auto pairs = [&]<bool Wrap, bool Stressed>() {
       for_each_lane<Wrap>(clusters, i, lanes, x_i0, x_i1, x_i2, [&](int l, std::size_t j, double r) {
@@ -73,7 +77,7 @@ std::size_t StressDeconvolution<D>::apply(Particles<D>& S, std::size_t owned, co
           for (int c = 0; c < T; ++c) lap_s[c][l] += weight * (s_i[c] - stress_j[c][j]);
       });
     };
-    with_flags(pairs, periodic.near_face(S.x[i], reach), strength);
+    with_flags(pairs, periodic.near_face(S.x[i], reach), solid);
     double sum_support = 0.0, sum_foreign = 0.0, sum_p = 0.0, sum_s[T] = {};
     for (int l = 0; l < L; ++l) {
       sum_support += support[l], sum_foreign += foreign[l], sum_p += lap_p[l];
@@ -83,8 +87,8 @@ std::size_t StressDeconvolution<D>::apply(Particles<D>& S, std::size_t owned, co
     // sigma = -p I + S, so sigma* = sigma - c lap(sigma) is p* = p - c lap(p), S* = S - c lap(S)
     const double c = kernel_axis_variance<D>() * h_i * h_i;
     S.p[i] = p_i - c * sum_p;
-    if (strength)
-      for (int k = 0; k < T; ++k) S.stress[i][k] = s_i[k] - c * sum_s[k];
+    if (solid)
+      for (int k = 0; k < T; ++k) S.stress[i][component[k]] = s_i[k] - c * sum_s[k];
     ++deconvolved;
   }
   return deconvolved;

@@ -64,7 +64,7 @@ double wave_speed(bool deconvolved) {
   for (std::size_t i = 0; i < n; ++i) drho[i] = P.drho_dt[i] / (rho0 * k);
   // force: p = cos(k x) gives dv/dt = k sin(k x) / rho0 exactly
   for (std::size_t i = 0; i < n; ++i) P.v[i][0] = 0.0, P.p[i] = std::cos(k * P.x[i][0]);
-  StressDeconvolution<1> deconvolution;
+  StressDeconvolution<1> deconvolution({0});
   if (deconvolved) EXPECT_EQ(deconvolution.apply(P, n, cache.clusters(), periodic), n);
   compute_rates(P, cache.clusters(), settings, periodic);
   for (std::size_t i = 0; i < n; ++i) dv[i] = P.dv_dt[i][0] * rho0 / k;
@@ -82,8 +82,9 @@ TEST(StressDeconvolution, ShortWavesRunAtTheSoundSpeed) {
   EXPECT_GT(deconvolved, plain + 0.07);
 }
 
-// A square lattice of material 0 with a column of material 1 at its right; p = x^2 + y^2, whose
-// Laplacian is 4 (the lattice's own second moment, 0.9908 per axis at h = 1.2 dp, takes 1 % of it).
+// A square lattice of a solid (material 0) with a column of a fluid (material 1) at its right;
+// p = x^2 + y^2 and the solid's S_xy = 2 p, whose Laplacians are 4 and 8 (the lattice's own
+// second moment, 0.9908 per axis at h = 1.2 dp, takes 1 % of them).
 TEST(StressDeconvolution, LaplacianOfAQuadraticAwayFromAContact) {
   const int side = 24;
   const double dp = 1.0 / side, h = 1.2 * dp;
@@ -97,11 +98,13 @@ TEST(StressDeconvolution, LaplacianOfAQuadraticAwayFromAContact) {
       P.m[i] = rho0 * dp * dp, P.rho[i] = rho0;
       P.material[i] = a >= side - 3 ? 1 : 0;
       P.p[i] = P.x[i].squaredNorm();
+      P.stress[i][Stress::xy] = P.material[i] == 0 ? 2.0 * P.p[i] : 0.0;
     }
   NeighbourCache<2> cache(0.2, NeighbourSearch::cell_list);
   cache.build(P.x, P.h, P.size(), Periodicity<2>{});
   const std::vector<double> p = P.p;
-  StressDeconvolution<2> deconvolution;
+  const std::vector<Vec<6>> stress = P.stress;
+  StressDeconvolution<2> deconvolution({1, 0});
   deconvolution.apply(P, P.size(), cache.clusters(), Periodicity<2>{});
   const double c = kernel_axis_variance<2>() * h * h;
   int interior = 0;
@@ -113,13 +116,16 @@ TEST(StressDeconvolution, LaplacianOfAQuadraticAwayFromAContact) {
     if (inside) {
       ++interior;
       EXPECT_NEAR((p[i] - P.p[i]) / c, 4.0, 0.04) << "particle " << i;
+      EXPECT_NEAR((stress[i][Stress::xy] - P.stress[i][Stress::xy]) / c, 8.0, 0.08) << "particle " << i;
     } else if (near_other || x < dp || y < dp || y > 1.0 - dp) {
       EXPECT_EQ(P.p[i], p[i]) << "particle " << i << " at (" << x << ", " << y << ")";
+      EXPECT_EQ(P.stress[i], stress[i]) << "particle " << i;
     }
   }
   EXPECT_GT(interior, 200);
   deconvolution.restore(P);
   EXPECT_EQ(P.p, p);
+  EXPECT_EQ(P.stress, stress);
 }
 
 TEST(StressDeconvolution, RefusedWhereTheGradientIsNotTheKernelSum) {

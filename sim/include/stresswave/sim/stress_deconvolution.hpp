@@ -15,6 +15,7 @@
 // Only particles whose whole support holds their own material get sigma* (a one-sided sum at a
 // surface or a contact is not a Laplacian); the others, and fixed particles, keep sigma.
 #include <cstddef>
+#include <utility>
 #include <vector>
 
 #include "stresswave/sim/cluster_list.hpp"
@@ -33,6 +34,8 @@ constexpr double kernel_axis_variance() {
 template <int D>
 class StressDeconvolution {
  public:
+  // solid[k]: material k has strength (a deviatoric stress to deconvolve)
+  explicit StressDeconvolution(std::vector<char> solid) : solid_(std::move(solid)) {}
   // The first `owned` particles of the sum set S get p* and S* in place of p and stress (the
   // set's other members, mirror ghosts, are the caller's to image); the originals are kept.
   // Returns how many particles were deconvolved.
@@ -41,6 +44,7 @@ class StressDeconvolution {
   void restore(Particles<D>& S);
 
  private:
+  std::vector<char> solid_;
   std::vector<double> p_;
   std::vector<Vec<6>> stress_;
 };
