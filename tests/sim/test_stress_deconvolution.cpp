@@ -11,6 +11,8 @@
 #include <cmath>
 #include <numbers>
 
+#include <fmt/format.h>
+
 #include "run_capture.hpp"
 #include "stresswave/config/scene_reader.hpp"
 #include "stresswave/sim/neighbour_cache.hpp"
@@ -75,8 +77,8 @@ double wave_speed(bool deconvolved) {
 
 TEST(StressDeconvolution, ShortWavesRunAtTheSoundSpeed) {
   const double plain = wave_speed(false), deconvolved = wave_speed(true);
-  RecordProperty("plain", plain);
-  RecordProperty("deconvolved", deconvolved);
+  RecordProperty("plain", fmt::format("{:.4f}", plain));
+  RecordProperty("deconvolved", fmt::format("{:.4f}", deconvolved));
   EXPECT_NEAR(plain, 0.902, 0.002);         // [sin(k h / 2) / (k h / 2)]^4 = 0.9018, the spline's transform
   EXPECT_LT(std::abs(deconvolved - 1.0), 0.02);
   EXPECT_GT(deconvolved, plain + 0.07);
