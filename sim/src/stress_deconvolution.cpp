@@ -55,7 +55,9 @@ std::size_t StressDeconvolution<D>::apply(Particles<D>& S, std::size_t owned, co
   std::size_t deconvolved = 0;
 #pragma omp parallel for schedule(static) reduction(+ : deconvolved)
   for (std::size_t i = 0; i < owned; ++i) {
-    if (S.fixed[i]) continue;
+    // a fixed particle's stress is the boundary's; a spalled or damaged one is where the stress
+    // field breaks (held at the tensile floor, or cut by (1 - D)), which no Laplacian describes
+    if (S.fixed[i] || S.spalled[i] || S.damage[i] > 0.0) continue;
     const double x_i0 = S.x[i][0], x_i1 = D > 1 ? S.x[i][D > 1 ? 1 : 0] : 0.0, x_i2 = D > 2 ? S.x[i][D > 2 ? 2 : 0] : 0.0;
     const double h_i = S.h[i], p_i = p_[i], material_i = S.material[i];
     // a fluid's S is zero, and its support holds only its own material

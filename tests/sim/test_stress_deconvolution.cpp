@@ -86,7 +86,7 @@ TEST(StressDeconvolution, ShortWavesRunAtTheSoundSpeed) {
 
 // A square lattice of a solid (material 0) with a column of a fluid (material 1) at its right;
 // p = x^2 + y^2 and the solid's S_xy = 2 p, whose Laplacians are 4 and 8 (the lattice's own
-// second moment, 0.9908 per axis at h = 1.2 dp, takes 1 % of them).
+// second moment, 0.9908 per axis at h = 1.2 dp, takes 1 % of them); one particle has spalled.
 TEST(StressDeconvolution, LaplacianOfAQuadraticAwayFromAContact) {
   const int side = 24;
   const double dp = 1.0 / side, h = 1.2 * dp;
@@ -102,6 +102,9 @@ TEST(StressDeconvolution, LaplacianOfAQuadraticAwayFromAContact) {
       P.p[i] = P.x[i].squaredNorm();
       P.stress[i][Stress::xy] = P.material[i] == 0 ? 2.0 * P.p[i] : 0.0;
     }
+  // an interior particle that has spalled keeps its stress
+  const std::size_t spalled = static_cast<std::size_t>(side / 2 * side + side / 2);
+  P.spalled[spalled] = 1;
   NeighbourCache<2> cache(0.2, NeighbourSearch::cell_list);
   cache.build(P.x, P.h, P.size(), Periodicity<2>{});
   const std::vector<double> p = P.p;
@@ -115,7 +118,10 @@ TEST(StressDeconvolution, LaplacianOfAQuadraticAwayFromAContact) {
     const double contact = (side - 3) * dp, reach = 2.0 * h;
     const bool inside = x > reach && y > reach && y < 1.0 - reach && x < contact - reach;
     const bool near_other = std::abs(x - contact) < reach || x > contact;
-    if (inside) {
+    if (i == spalled) {
+      EXPECT_EQ(P.p[i], p[i]);
+      EXPECT_EQ(P.stress[i], stress[i]);
+    } else if (inside) {
       ++interior;
       EXPECT_NEAR((p[i] - P.p[i]) / c, 4.0, 0.04) << "particle " << i;
       EXPECT_NEAR((stress[i][Stress::xy] - P.stress[i][Stress::xy]) / c, 8.0, 0.08) << "particle " << i;

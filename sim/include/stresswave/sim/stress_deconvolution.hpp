@@ -13,7 +13,8 @@
 // then right to O(k^4). The forces and the compatible energy equation both read sigma*, so every
 // pair term stays antisymmetric and momentum and total energy are conserved as before.
 // Only particles whose whole support holds their own material get sigma* (a one-sided sum at a
-// surface or a contact is not a Laplacian); the others, and fixed particles, keep sigma.
+// surface or a contact is not a Laplacian); the others, and fixed, spalled or damaged particles,
+// keep sigma.
 #include <cstddef>
 #include <utility>
 #include <vector>
