@@ -39,7 +39,9 @@ std::size_t StressDeconvolution<D>::apply(Particles<D>& S, std::size_t owned, co
   thread_local std::vector<double> x_kept[D], h_kept, volume_kept, material_kept, p_kept, stress_kept[T], volume;
   std::vector<double>(&x_j)[D] = x_kept;  // (bound outside the parallel region: cluster_lanes.hpp)
   volume.resize(n);
-  for (std::size_t j = 0; j < n; ++j) volume[j] = S.m[j] / S.rho[j];
+  double* V_of = volume.data();  // (bound outside the parallel region, as above)
+#pragma omp parallel for schedule(static)
+  for (std::size_t j = 0; j < n; ++j) V_of[j] = S.m[j] / S.rho[j];
   lane_axes(clusters, S.x, far_away, x_j);
   lane_copy(clusters, S.h.data(), 1.0, h_kept);
   lane_copy(clusters, volume.data(), 0.0, volume_kept);
@@ -98,8 +100,8 @@ std::size_t StressDeconvolution<D>::apply(Particles<D>& S, std::size_t owned, co
 
 template <int D>
 void StressDeconvolution<D>::restore(Particles<D>& S) {
-  S.p = p_;
-  if (!stress_.empty()) S.stress = stress_;
+  S.p.swap(p_);
+  if (!stress_.empty()) S.stress.swap(stress_);
 }
 
 template class StressDeconvolution<1>;

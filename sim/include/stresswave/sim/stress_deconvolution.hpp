@@ -6,7 +6,8 @@
 // 1 - sigma_W^2 k^2 / 2 + O(k^4), sigma_W^2 the kernel's variance along an axis. The continuity
 // (or dS/dt) sum and the force sum each carry that factor, so a wave of wave number k runs at
 // c (1 - sigma_W^2 k^2 / 2): short waves lag, and a step spreads behind its front as t^(1/3)
-// (an Airy front) whatever the viscosity. The first term of van Cittert's deconvolution,
+// (an Airy front) whatever the viscosity. The first step of van Cittert's deconvolution for the
+// two smoothings together,
 //   sigma*_i = sigma_i - sigma_W^2 lap(sigma)_i,
 // with Brookshaw's (1985) kernel Laplacian lap(f)_i = 2 sum_j V_j (f_i - f_j) W'(r_ij) / r_ij,
 // multiplies by 1 + sigma_W^2 k^2 and cancels the k^2 term of both factors: the scheme's waves are
@@ -41,7 +42,7 @@ class StressDeconvolution {
   // set's other members, mirror ghosts, are the caller's to image); the originals are kept.
   // Returns how many particles were deconvolved.
   std::size_t apply(Particles<D>& S, std::size_t owned, const ClusterList& clusters, const Periodicity<D>& periodic);
-  // The originals back, after the rates.
+  // The originals back, after the rates (swapped in: the kept copies then hold sigma*).
   void restore(Particles<D>& S);
 
  private:
